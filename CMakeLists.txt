@@ -1,0 +1,140 @@
+cmake_minimum_required(VERSION 3.25)
+project(wrc VERSION 0.1.0 DESCRIPTION "Real-time wheel-rail contact mechanics" LANGUAGES C)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(WRC_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(WRC_TOP_LEVEL ON)
+endif()
+
+option(WRC_BUILD_TESTS "Build the cmocka test suite" ${WRC_TOP_LEVEL})
+option(WRC_BUILD_TOOLS "Build the wrc command-line tool and bench" ON)
+option(WRC_WERROR "Treat warnings as errors" OFF)
+set(WRC_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+set(WRC_WITH_OPENMP AUTO CACHE STRING "OpenMP backend: ON, OFF or AUTO")
+set(WRC_WITH_OPENCL AUTO CACHE STRING "OpenCL backend: ON, OFF or AUTO")
+option(WRC_WITH_FPGAEMU "FPGA emulation backend" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# Warnings for everything built here; the library also never reads errno, so libm's
+# sqrt may compile to the instruction (and vectorise).
+add_library(wrc_warnings INTERFACE)
+target_compile_options(wrc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wmissing-prototypes -Wstrict-prototypes $<$<BOOL:${WRC_WERROR}>:-Werror>)
+if(WRC_SANITIZE)
+  add_compile_options(-fsanitize=${WRC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${WRC_SANITIZE})
+endif()
+
+# ---- the version header, generated from project(VERSION) ----------------------------------
+configure_file(include/wrc/version.h.in ${PROJECT_BINARY_DIR}/include/wrc/version.h @ONLY)
+
+# ---- the Hertz table, generated from the exact solution -------------------------------------
+add_executable(wrc_gen_hertz_table tools/gen_hertz_table.c src/core/elliptic.c)
+target_include_directories(wrc_gen_hertz_table PRIVATE include ${PROJECT_BINARY_DIR}/include)
+target_link_libraries(wrc_gen_hertz_table PRIVATE m wrc_warnings)
+set(WRC_HERTZ_TABLE_C ${PROJECT_BINARY_DIR}/generated/hertz_table.c)
+add_custom_command(
+  OUTPUT ${WRC_HERTZ_TABLE_C}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/generated
+  # theta from 5 deg in steps of 0.25 deg; the build fails if the error exceeds 1e-3
+  COMMAND wrc_gen_hertz_table ${WRC_HERTZ_TABLE_C} 5.0 0.25 1e-3
+  DEPENDS wrc_gen_hertz_table
+  COMMENT "Generating the Hertz coefficient table from the exact solution")
+
+# ---- the library -------------------------------------------------------------------------------
+set(WRC_SOURCES
+  src/core/status.c src/core/elliptic.c src/core/hertz.c src/core/kalker.c
+  src/core/creepage.c src/core/validate.c src/core/fastsim_ref.c src/core/registry.c
+  src/core/solver.c ${WRC_HERTZ_TABLE_C}
+  src/serial/serial.c)
+set(WRC_DEFINITIONS "")
+set(WRC_LINK m)
+
+if(NOT WRC_WITH_OPENMP STREQUAL "OFF")
+  find_package(OpenMP COMPONENTS C)
+  if(OpenMP_C_FOUND)
+    file(GLOB WRC_OPENMP_SOURCES CONFIGURE_DEPENDS src/openmp/*.c)
+    if(WRC_OPENMP_SOURCES)
+      list(APPEND WRC_SOURCES ${WRC_OPENMP_SOURCES})
+      list(APPEND WRC_DEFINITIONS WRC_HAVE_OPENMP)
+      list(APPEND WRC_LINK OpenMP::OpenMP_C)
+    endif()
+  elseif(WRC_WITH_OPENMP STREQUAL "ON")
+    message(FATAL_ERROR "WRC_WITH_OPENMP=ON but no OpenMP was found")
+  endif()
+endif()
+
+add_library(wrc_objects OBJECT ${WRC_SOURCES})
+target_include_directories(wrc_objects PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  PRIVATE src/core)
+target_compile_definitions(wrc_objects PRIVATE WRC_BUILDING ${WRC_DEFINITIONS})
+target_compile_options(wrc_objects PRIVATE -fno-math-errno)
+target_link_libraries(wrc_objects PRIVATE wrc_warnings ${WRC_LINK})
+
+add_library(wrc SHARED $<TARGET_OBJECTS:wrc_objects>)
+add_library(wrc_static STATIC $<TARGET_OBJECTS:wrc_objects>)
+foreach(t wrc wrc_static)
+  target_include_directories(${t} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${t} PRIVATE ${WRC_LINK})
+endforeach()
+target_link_libraries(wrc_static INTERFACE m)
+target_compile_definitions(wrc_static INTERFACE WRC_STATIC)
+set_target_properties(wrc PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME wrc)
+set_target_properties(wrc_static PROPERTIES OUTPUT_NAME wrc EXPORT_NAME wrc_static)
+add_library(wrc::wrc ALIAS wrc)
+add_library(wrc::wrc_static ALIAS wrc_static)
+
+# ---- command-line tool and bench ---------------------------------------------------------------
+if(WRC_BUILD_TOOLS)
+  file(GLOB WRC_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c)
+  add_executable(wrc_cli ${WRC_CLI_SOURCES})
+  set_target_properties(wrc_cli PROPERTIES OUTPUT_NAME wrc)
+  target_link_libraries(wrc_cli PRIVATE wrc_static wrc_warnings m)
+  file(GLOB WRC_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.c)
+  if(WRC_BENCH_SOURCES)
+    add_executable(wrc_bench ${WRC_BENCH_SOURCES})
+    set_target_properties(wrc_bench PROPERTIES OUTPUT_NAME bench)
+    target_include_directories(wrc_bench PRIVATE src/core)
+    target_link_libraries(wrc_bench PRIVATE wrc_static wrc_warnings m ${WRC_LINK})
+  endif()
+  install(TARGETS wrc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# ---- install: headers, libraries, CMake package, pkg-config -----------------------------------
+install(DIRECTORY include/wrc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(FILES ${PROJECT_BINARY_DIR}/include/wrc/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wrc)
+install(TARGETS wrc wrc_static EXPORT wrcTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT wrcTargets NAMESPACE wrc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wrc)
+configure_package_config_file(cmake/wrcConfig.cmake.in ${PROJECT_BINARY_DIR}/wrcConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wrc)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/wrcConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/wrcConfig.cmake ${PROJECT_BINARY_DIR}/wrcConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wrc)
+configure_file(cmake/wrc.pc.in ${PROJECT_BINARY_DIR}/wrc.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/wrc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+if(WRC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,126 @@
+#ifndef WRC_SOLVER_H
+#define WRC_SOLVER_H
+
+#include <stddef.h>
+#include <wrc/creepage.h>
+#include <wrc/hertz.h>
+#include <wrc/status.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The contact solver: Hertz, Kalker's coefficients and FASTSIM for a batch of contacts,
+ * on a backend chosen at run time. A handle is created once; wrc_solve() then allocates
+ * nothing and can run in a real-time loop. One handle is used by one thread at a time;
+ * separate handles are independent. */
+
+typedef enum wrc_bound {
+    WRC_BOUND_ELLIPTIC = 0,  /* Hertz pressure, the paper's eq. (13) */
+    WRC_BOUND_PARABOLIC = 1  /* Kalker's FASTSIM: p0 (1 - x^2/a^2 - y^2/b^2) */
+} wrc_bound;
+
+typedef enum wrc_precision {
+    WRC_PRECISION_DOUBLE = 0,
+    WRC_PRECISION_FLOAT = 1  /* FASTSIM in IEEE single precision (Hertz stays double) */
+} wrc_precision;
+
+typedef enum wrc_fastsim_form {
+    WRC_FASTSIM_RESTRUCTURED = 0, /* independent rows, row forces T_1..T_n0 summed (Fig. 4) */
+    WRC_FASTSIM_ORIGINAL = 1      /* one sequential y-loop accumulating T (Fig. 3) */
+} wrc_fastsim_form;
+
+#define WRC_GRID_MAX 4096        /* most cells a side */
+#define WRC_THREADS_MAX 1024
+
+typedef struct wrc_options {
+    size_t struct_size;          /* set by wrc_options_init(); lets fields be appended */
+    const char *backend;         /* "serial", "openmp", "opencl", "fpgaemu" or "auto" */
+    int grid_x;                  /* m0: cells per row along x, 1..WRC_GRID_MAX (10) */
+    int grid_y;                  /* n0: rows along y, 1..WRC_GRID_MAX (10) */
+    wrc_bound bound;             /* WRC_BOUND_ELLIPTIC */
+    wrc_hertz_mode hertz_mode;   /* WRC_HERTZ_TABLE */
+    wrc_precision precision;     /* WRC_PRECISION_DOUBLE */
+    wrc_fastsim_form form;       /* WRC_FASTSIM_RESTRUCTURED */
+    int threads;                 /* 0: the machine's cores (parallel backends) */
+    const char *device;          /* backend-specific device selector (NULL: default) */
+} wrc_options;
+
+/* Fills the defaults shown above. */
+WRC_API void wrc_options_init(wrc_options *options);
+
+typedef struct wrc_contact {
+    double load;       /* normal load N > 0 [N] */
+    double young;      /* Young's modulus E > 0 [Pa] */
+    double poisson;    /* nu in [0, 0.5) (Kalker's table covers 0..0.5) */
+    double shear;      /* G [Pa]; 0 means E / (2 (1 + nu)) */
+    double friction;   /* Coulomb coefficient f >= 0 */
+    double xi, eta, phi; /* creepages: longitudinal, lateral [-], spin [rad/m] */
+    wrc_geometry geometry;
+} wrc_contact;
+
+/* Fills steel defaults (E = 2.1e11 Pa, nu = 0.28, f = 0.3), zero load and creepage,
+ * and a CURVATURES geometry of zero: the caller sets load and geometry. */
+WRC_API void wrc_contact_init(wrc_contact *contact);
+
+typedef struct wrc_result {
+    double fx, fy;    /* tangential force on the wheel [N], against the creepage */
+    double mz;        /* spin moment about the contact centre [N m] */
+    double adhesion;  /* share of the contact area whose traction points adhere [-] */
+    double a, b;      /* semi-axes used [m] */
+    double c11, c22, c23; /* Kalker's coefficients used */
+} wrc_result;
+
+/* Optional per-cell output. Each array is NULL or holds n * grid_y * grid_x entries:
+ * contact k, row r (y from -b to +b), cell j (from the leading edge x = +a(y)) at
+ * [(k * grid_y + r) * grid_x + j]. Tractions in Pa; slip 1 for slipping, 0 adhering. */
+typedef struct wrc_cells {
+    double *px, *py;
+    unsigned char *slip;
+} wrc_cells;
+
+typedef struct wrc_solver wrc_solver;
+
+/* Creates a handle. On failure *solver is NULL and *err (if not NULL) says why:
+ * WRC_UNKNOWN_BACKEND, WRC_BACKEND_UNAVAILABLE, WRC_INVALID_ARGUMENT (grid, threads,
+ * enums), WRC_OUT_OF_MEMORY, or a backend's own status. Under "auto" the environment
+ * variable WRC_BACKEND, if set and not empty, names the backend. */
+WRC_API wrc_status wrc_solver_create(const wrc_options *options, wrc_solver **solver,
+                                     wrc_error *err);
+WRC_API void wrc_solver_destroy(wrc_solver *solver); /* NULL is accepted */
+
+/* Solves n >= 1 contacts. The whole batch is validated before anything is computed: on
+ * failure no result is written and the detail is on the handle. cells may be NULL. */
+WRC_API wrc_status wrc_solve(wrc_solver *solver, const wrc_contact *contacts, size_t n,
+                             wrc_result *results, const wrc_cells *cells);
+
+/* The detail of the last failure on this handle (status WRC_OK after a success). */
+WRC_API const wrc_error *wrc_solver_last_error(const wrc_solver *solver);
+/* The backend's name, and the device it runs on ("cpu" for the host backends). */
+WRC_API const char *wrc_solver_backend(const wrc_solver *solver);
+WRC_API const char *wrc_solver_device(const wrc_solver *solver);
+/* The options in force, with defaults resolved (threads as used, backend as chosen). */
+WRC_API void wrc_solver_options(const wrc_solver *solver, wrc_options *options);
+
+/* Backends: listing and probing. */
+typedef struct wrc_backend_info {
+    const char *name;
+    const char *description;
+    int compiled;     /* built into this library */
+    int available;    /* can run here now */
+    char reason[256]; /* why not, when not available */
+} wrc_backend_info;
+
+WRC_API size_t wrc_backend_count(void);
+WRC_API wrc_status wrc_backend_query(size_t index, wrc_backend_info *info);
+
+/* The run-time version "x.y.z" and number x*10000 + y*100 + z, to compare with
+ * WRC_VERSION_NUMBER from the headers the caller compiled against. */
+WRC_API const char *wrc_version(void);
+WRC_API int wrc_version_number(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

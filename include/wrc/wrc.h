@@ -1,0 +1,12 @@
+#ifndef WRC_WRC_H
+#define WRC_WRC_H
+
+/* libwrc: real-time wheel-rail contact mechanics. The umbrella header. */
+#include <wrc/version.h>
+#include <wrc/status.h>
+#include <wrc/hertz.h>
+#include <wrc/kalker.h>
+#include <wrc/creepage.h>
+#include <wrc/solver.h>
+
+#endif

@@ -1,0 +1,42 @@
+/* wrc backends: what is compiled in and what runs here. */
+#include <string.h>
+
+#include "cli.h"
+
+int cmd_backends(int argc, char **argv)
+{
+    int json = 0;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--json") == 0)
+            json = 1;
+        else if (strcmp(argv[i], "--help") == 0) {
+            printf("usage: wrc backends [--json]\n\nLists every backend, whether it is compiled "
+                   "in and available here, and why not.\n'auto' picks WRC_BACKEND if set, else "
+                   "openmp if available, else serial.\n");
+            return CLI_OK;
+        } else
+            return cli_unknown("backends", argv[i]);
+    }
+    if (json)
+        printf("{\"version\": \"%s\", \"backends\": [", wrc_version());
+    for (size_t k = 0; k < wrc_backend_count(); k++) {
+        wrc_backend_info info;
+        wrc_backend_query(k, &info);
+        if (json) {
+            printf("%s{\"name\": ", k ? ", " : "");
+            cli_json_string(stdout, info.name);
+            printf(", \"compiled\": %s, \"available\": %s, \"description\": ",
+                   info.compiled ? "true" : "false", info.available ? "true" : "false");
+            cli_json_string(stdout, info.description);
+            printf(", \"reason\": ");
+            cli_json_string(stdout, info.reason);
+            printf("}");
+        } else {
+            printf("%-8s %-11s %s\n", info.name, info.available ? "available" : "unavailable",
+                   info.available ? info.description : info.reason);
+        }
+    }
+    if (json)
+        printf("]}\n");
+    return CLI_OK;
+}

@@ -1,0 +1,44 @@
+/* wrc: the command-line face of libwrc. */
+#include <string.h>
+
+#include "cli.h"
+
+static const struct {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *summary;
+} commands[] = {
+    {"backends", cmd_backends, "list the backends and whether each runs here"},
+    {"hertz", cmd_hertz, "solve the Hertz normal contact: ellipse, pressure, approach"},
+    {"solve", cmd_solve, "creep forces of one contact, or of a CSV batch"},
+};
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: wrc COMMAND [OPTIONS]   (libwrc %s)\n\ncommands:\n", wrc_version());
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        fprintf(f, "  %-9s %s\n", commands[i].name, commands[i].summary);
+    fprintf(f, "\n'wrc COMMAND --help' describes each. Units are SI: N, Pa, m, 1/m, rad/m.\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return CLI_USAGE;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+        usage(stdout);
+        return CLI_OK;
+    }
+    if (strcmp(argv[1], "--version") == 0 || strcmp(argv[1], "version") == 0) {
+        printf("wrc %s\n", wrc_version());
+        return CLI_OK;
+    }
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (strcmp(argv[1], commands[i].name) == 0)
+            return commands[i].run(argc - 1, argv + 1);
+    fprintf(stderr, "wrc: unknown command '%s'\n", argv[1]);
+    usage(stderr);
+    return CLI_USAGE;
+}

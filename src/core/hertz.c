@@ -1,0 +1,106 @@
+/* Hertz normal contact: geometry, coefficients (tabulated or exact), semi-axes. */
+#include <math.h>
+
+#include "internal.h"
+#include "geometry.h"
+
+void wrc__hertz_table_cos(double cos_theta, double *m, double *n, double *r_approach)
+{
+    double u = (acos(cos_theta) - wrc__hertz_table_start_rad) / wrc__hertz_table_step_rad;
+    int i = (int)u;
+    if (i < 0)
+        i = 0;
+    if (i > wrc__hertz_table_count - 2)
+        i = wrc__hertz_table_count - 2;
+    double w = u - i;
+    const double *lo = wrc__hertz_table[i], *hi = wrc__hertz_table[i + 1];
+    *m = lo[0] + w * (hi[0] - lo[0]);
+    *n = lo[1] + w * (hi[1] - lo[1]);
+    *r_approach = lo[2] + w * (hi[2] - lo[2]);
+}
+
+/* The table covers theta >= start, i.e. cos(theta) <= cos(start). */
+static double table_cos_limit(void)
+{
+    return cos(wrc__hertz_table_start_rad);
+}
+
+wrc_status wrc__hertz_coefficients_cos(double cos_theta, wrc_hertz_mode mode, double *m,
+                                       double *n, double *r, wrc_error *err)
+{
+    if (mode == WRC_HERTZ_TABLE) {
+        if (cos_theta > table_cos_limit() * (1.0 + 1e-15))
+            return wrc__fail(err, WRC_OUT_OF_RANGE, "theta", acos(cos_theta),
+                             "theta = %.6g deg lies below the Hertz table's range "
+                             "[%.6g, 90] deg; use the exact mode for such elongated ellipses",
+                             acos(cos_theta) * 180.0 / M_PI, WRC_HERTZ_TABLE_THETA_MIN_DEG);
+        wrc__hertz_table_cos(cos_theta, m, n, r);
+        return WRC_OK;
+    }
+    if (mode == WRC_HERTZ_EXACT) {
+        if (cos_theta > wrc__hertz_cos_theta_of_ratio(WRC_HERTZ_EXACT_MIN_AXIS_RATIO))
+            return wrc__fail(err, WRC_OUT_OF_RANGE, "theta", acos(cos_theta),
+                             "theta = %.6g rad gives an ellipse more elongated than the exact "
+                             "mode's limit minor/major = %g",
+                             acos(cos_theta), WRC_HERTZ_EXACT_MIN_AXIS_RATIO);
+        wrc__hertz_exact_cos(cos_theta, m, n, r, NULL);
+        return WRC_OK;
+    }
+    return wrc__fail(err, WRC_INVALID_ARGUMENT, "mode", (double)mode,
+                     "Hertz mode %d is neither WRC_HERTZ_TABLE nor WRC_HERTZ_EXACT", (int)mode);
+}
+
+wrc_status wrc_hertz_coefficients(double theta, wrc_hertz_mode mode, double *m, double *n,
+                                  double *r_approach, wrc_error *err)
+{
+    if (!m || !n || !r_approach)
+        return wrc__fail(err, WRC_NULL_POINTER, "m", NAN, "an output pointer is NULL");
+    if (!(theta > 0.0 && theta <= 0.5 * M_PI))
+        return wrc__fail(err, WRC_INVALID_ARGUMENT, "theta", theta,
+                         "theta = %g rad must lie in (0, pi/2]", theta);
+    double mm, nn, rr;
+    wrc_status s = wrc__hertz_coefficients_cos(cos(theta), mode, &mm, &nn, &rr, err);
+    if (s != WRC_OK)
+        return s;
+    *m = mm;
+    *n = nn;
+    *r_approach = rr;
+    return WRC_OK;
+}
+
+wrc_status wrc_hertz(const wrc_hertz_input *in, wrc_hertz_mode mode, wrc_hertz_result *out,
+                     wrc_error *err)
+{
+    if (!in || !out)
+        return wrc__fail(err, WRC_NULL_POINTER, in ? "result" : "input", NAN,
+                         "wrc_hertz: the %s pointer is NULL", in ? "result" : "input");
+    wrc_status s = wrc__check_material(in->load, in->young, in->poisson, "", err);
+    if (s != WRC_OK)
+        return s;
+    if (in->geometry.kind == WRC_GEOMETRY_SEMI_AXES)
+        return wrc__fail(err, WRC_INVALID_ARGUMENT, "geometry.kind", (double)in->geometry.kind,
+                         "geometry.kind: wrc_hertz needs curvatures or radii, not semi-axes");
+    double A, B;
+    s = wrc__curvatures(&in->geometry, "geometry", &A, &B, err);
+    if (s != WRC_OK)
+        return s;
+    double cos_theta = fabs(B - A) / (A + B), m, n, r;
+    s = wrc__hertz_coefficients_cos(cos_theta, mode, &m, &n, &r, err);
+    if (s != WRC_OK)
+        return s;
+    wrc_hertz_result h;
+    h.curvature_a = A;
+    h.curvature_b = B;
+    h.m = m;
+    h.n = n;
+    h.theta = acos(cos_theta);
+    h.c0 = cbrt(3.0 * in->load * (1.0 - in->poisson * in->poisson) /
+                (2.0 * in->young * (A + B)));
+    /* The major axis lies along the direction of the smaller relative curvature. */
+    h.a = (A <= B ? m : n) * h.c0;
+    h.b = (A <= B ? n : m) * h.c0;
+    h.peak_pressure = 3.0 * in->load / (2.0 * M_PI * h.a * h.b);
+    h.approach = r * (A + B) * h.c0 * h.c0;
+    *out = h;
+    return WRC_OK;
+}
