@@ -1,1 +1,33 @@
-# tests
+find_path(CMOCKA_INCLUDE_DIR cmocka.h REQUIRED)
+find_library(CMOCKA_LIBRARY cmocka REQUIRED)
+
+function(wrc_test name)
+  add_executable(${name} ${name}.c ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src/core)
+  target_link_libraries(${name} PRIVATE wrc_static ${CMOCKA_LIBRARY} m wrc_warnings)
+  target_compile_definitions(${name} PRIVATE WRC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endfunction()
+
+foreach(t test_hertz test_kalker test_creepage test_errors)
+  wrc_test(${t})
+  add_test(NAME ${t} COMMAND ${t})
+  set_tests_properties(${t} PROPERTIES LABELS core)
+endforeach()
+
+# The conformance suite: the same bodies on every backend, skipped (77) where absent.
+wrc_test(test_conformance)
+foreach(backend serial openmp opencl fpgaemu)
+  add_test(NAME conformance_${backend} COMMAND test_conformance ${backend})
+  set_tests_properties(conformance_${backend} PROPERTIES SKIP_RETURN_CODE 77
+    LABELS "conformance;${backend}")
+endforeach()
+
+if(WRC_BUILD_TOOLS)
+  add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wrc_cli>
+    ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  set_tests_properties(cli PROPERTIES LABELS cli)
+endif()
+
+add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CURRENT_BINARY_DIR}/install ${CMAKE_C_COMPILER})
+set_tests_properties(install PROPERTIES LABELS install)

@@ -17,7 +17,9 @@ void wrc__elliptic_kp(double kp, double *K, double *E)
         a = an;
         weight *= 2.0;
         sum += weight * c * c;
-        if (fabs(c) <= 1e-17 * a)
+        /* c falls quadratically; stop before rounding leaves c at one ulp of a, whose
+         * weighted square would keep growing with the weight. */
+        if (fabs(c) <= 1e-15 * a)
             break;
     }
     *K = M_PI / (2.0 * a);

@@ -13,7 +13,7 @@
 #define WRC_K(name) WRC_CAT(name, SUFFIX)
 
 typedef struct WRC_K(row_setup_) {
-    REAL y, yb, ay, dx, dy, cx;
+    REAL y, yb, ay, row_shape, dx, dy, cx;
 } WRC_K(row_setup_);
 
 static WRC_K(row_setup_) WRC_K(row_setup)(const wrc_config *cfg, const wrc_prepared *p, int r)
@@ -21,7 +21,8 @@ static WRC_K(row_setup_) WRC_K(row_setup)(const wrc_config *cfg, const wrc_prepa
     WRC_K(row_setup_) s;
     s.yb = (REAL)(2 * r + 1 - cfg->grid_y) / (REAL)cfg->grid_y;
     s.y = (REAL)p->b * s.yb;
-    s.ay = (REAL)p->a * (REAL)sqrt((double)(1 - s.yb * s.yb));
+    s.row_shape = 1 - s.yb * s.yb; /* (a(y) / a)^2 */
+    s.ay = (REAL)p->a * (REAL)sqrt((double)s.row_shape);
     s.dx = 2 * s.ay / (REAL)cfg->grid_x;
     s.dy = 2 * (REAL)p->b / (REAL)cfg->grid_y;
     s.cx = (REAL)p->cx - (REAL)p->cs * s.y; /* x slip (eq. 15): independent of x */
@@ -32,14 +33,15 @@ static WRC_K(row_setup_) WRC_K(row_setup)(const wrc_config *cfg, const wrc_prepa
 static int WRC_K(cell_step)(const wrc_config *cfg, const wrc_prepared *p,
                             const WRC_K(row_setup_) * s, int j, REAL *x_out, REAL *px, REAL *py)
 {
-    const REAL a = (REAL)p->a;
-    const REAL x = s->ay - (REAL)(j + 1) * s->dx;
+    /* x / a(y), formed from integers so that the trailing edge is exactly -1 and the
+     * pressure there exactly 0 (a rounding residue would be amplified by the sqrt). */
+    const REAL xr = (REAL)(cfg->grid_x - 2 * (j + 1)) / (REAL)cfg->grid_x;
+    const REAL x = s->ay * xr;
     const REAL xm = x + s->dx / 2;
     const REAL hx = *px - s->dx * s->cx;
     const REAL hy = *py - s->dx * ((REAL)p->cy + (REAL)p->cs * xm);
-    REAL q = 1 - (x / a) * (x / a) - s->yb * s->yb;
-    if (q < 0)
-        q = 0;
+    /* 1 - x^2/a^2 - y^2/b^2 = (1 - (y/b)^2) (1 - (x/a(y))^2) */
+    const REAL q = s->row_shape * (1 - xr * xr);
     const REAL shape = cfg->bound == WRC_BOUND_PARABOLIC ? q : (REAL)sqrt((double)q);
     const REAL bound = (REAL)p->traction_scale * shape;
     const REAL mag = (REAL)sqrt((double)(hx * hx + hy * hy));

@@ -152,12 +152,11 @@ wrc_status wrc__validate_contact(const wrc_config *cfg, const wrc_contact *c, si
     return WRC_OK;
 }
 
-/* The shape of the pressure at (x/a, y/b), without its scale. */
-static double pressure_shape(wrc_bound bound, double xa, double yb)
+/* The shape of the pressure, without its scale, at x = a(y) xr in row y = b yb: the
+ * reference kernel's formula, (1 - yb^2) (1 - xr^2) = 1 - x^2/a^2 - y^2/b^2. */
+static double pressure_shape(wrc_bound bound, double xr, double yb)
 {
-    double q = 1.0 - xa * xa - yb * yb;
-    if (q <= 0.0)
-        return 0.0;
+    double q = (1.0 - yb * yb) * (1.0 - xr * xr);
     return bound == WRC_BOUND_PARABOLIC ? q : sqrt(q);
 }
 
@@ -171,7 +170,7 @@ double wrc__pressure_sum(int grid_x, int grid_y, wrc_bound bound)
         double ay = sqrt(1.0 - yb * yb); /* a(y) / a */
         double row = 0.0;
         for (int j = 0; j < grid_x; j++)
-            row += pressure_shape(bound, ay * (double)(grid_x - 2 * (j + 1)) / grid_x, yb);
+            row += pressure_shape(bound, (double)(grid_x - 2 * (j + 1)) / grid_x, yb);
         sum += row * (2.0 * ay / grid_x) * (2.0 / grid_y);
     }
     return sum;

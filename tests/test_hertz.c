@@ -1,0 +1,185 @@
+/* Hertz: exact coefficients against independent values, limits and equilibrium; the
+ * table against the exact solution over its whole range. */
+#include "test_util.h"
+
+static const double deg = M_PI / 180.0;
+
+/* Exact m, n computed to 30 digits (contact-facts.md of the project's references). */
+static const double exact_values[][3] = {
+    {10, 6.6115, 0.3110}, {20, 3.8160, 0.4121}, {30, 2.7306, 0.4931}, {45, 1.9265, 0.6038},
+    {60, 1.4858, 0.7171}, {80, 1.1278, 0.8927}, {90, 1.0, 1.0},
+};
+
+static void elliptic_integrals_known_values(void **state)
+{
+    (void)state;
+    double K, E;
+    assert_int_equal(wrc_elliptic_ke(0.0, &K, &E), WRC_OK);
+    assert_close(K, M_PI / 2, 1e-15, 0);
+    assert_close(E, M_PI / 2, 1e-15, 0);
+    /* k = 1/sqrt(2): K = Gamma(1/4)^2 / (4 sqrt(pi)), E from Legendre's relation. */
+    assert_int_equal(wrc_elliptic_ke(sqrt(0.5), &K, &E), WRC_OK);
+    assert_close(K, 1.8540746773013719, 1e-14, 0);
+    assert_close(E, 1.3506438810476755, 1e-14, 0);
+    assert_int_equal(wrc_elliptic_ke(1.0, &K, &E), WRC_INVALID_ARGUMENT);
+}
+
+static void exact_coefficients_match_reference(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof exact_values / sizeof exact_values[0]; i++) {
+        double m, n, r;
+        assert_int_equal(wrc_hertz_coefficients(exact_values[i][0] * deg, WRC_HERTZ_EXACT, &m,
+                                                &n, &r, NULL),
+                         WRC_OK);
+        assert_close(m, exact_values[i][1], 0, 1e-4);
+        assert_close(n, exact_values[i][2], 0, 1e-4);
+    }
+}
+
+static wrc_hertz_input input_ab(double A, double B)
+{
+    wrc_hertz_input in = {82000.0, 2.0 * 8.2e10 * 1.28, 0.28, {0}};
+    in.geometry.kind = WRC_GEOMETRY_CURVATURES;
+    in.geometry.curvature_a = A;
+    in.geometry.curvature_b = B;
+    return in;
+}
+
+static void circle_is_round(void **state)
+{
+    (void)state;
+    for (int mode = 0; mode < 2; mode++) {
+        wrc_hertz_input in = input_ab(1.5, 1.5);
+        wrc_hertz_result h;
+        assert_int_equal(wrc_hertz(&in, (wrc_hertz_mode)mode, &h, NULL), WRC_OK);
+        assert_close(h.m, 1.0, 1e-12, 0);
+        assert_close(h.n, 1.0, 1e-12, 0);
+        assert_close(h.a, h.b, 1e-12, 0);
+        /* Circular Hertz: a^3 = 3 N R / (4 E*), R = 1/(2A), E* = E / (2 (1 - nu^2)); the
+         * approach is a^2 / R. */
+        double R = 1.0 / (2.0 * 1.5), Es = in.young / (2.0 * (1.0 - in.poisson * in.poisson));
+        double a = cbrt(3.0 * in.load * R / (4.0 * Es));
+        assert_close(h.a, a, 1e-12, 0);
+        assert_close(h.approach, a * a / R, 1e-10, 0);
+    }
+}
+
+static void swapping_curvatures_swaps_axes(void **state)
+{
+    (void)state;
+    for (int mode = 0; mode < 2; mode++) {
+        wrc_hertz_input in1 = input_ab(0.8, 3.1), in2 = input_ab(3.1, 0.8);
+        wrc_hertz_result h1, h2;
+        assert_int_equal(wrc_hertz(&in1, (wrc_hertz_mode)mode, &h1, NULL), WRC_OK);
+        assert_int_equal(wrc_hertz(&in2, (wrc_hertz_mode)mode, &h2, NULL), WRC_OK);
+        assert_close(h1.a, h2.b, 1e-14, 0);
+        assert_close(h1.b, h2.a, 1e-14, 0);
+        assert_true(h1.a > h1.b); /* the major axis along the smaller curvature */
+    }
+}
+
+static void contact_check_case(void **state)
+{
+    (void)state;
+    /* CONTACT's example: A = 0.8464e-3 /mm, B = 0.2406e-2 /mm, N = 82000 N,
+     * G = 82000 N/mm^2, nu = 0.28 -> a = 8.000 mm, b = 4.000 mm. */
+    for (int mode = 0; mode < 2; mode++) {
+        wrc_hertz_input in = input_ab(0.8464, 2.406);
+        wrc_hertz_result h;
+        assert_int_equal(wrc_hertz(&in, (wrc_hertz_mode)mode, &h, NULL), WRC_OK);
+        assert_close(h.a, 8.000e-3, 0, 0.0005e-3);
+        assert_close(h.b, 4.000e-3, 0, 0.0005e-3);
+    }
+}
+
+static void pressure_integrates_to_load(void **state)
+{
+    (void)state;
+    wrc_hertz_input in = input_ab(0.8464, 2.406);
+    wrc_hertz_result h;
+    assert_int_equal(wrc_hertz(&in, WRC_HERTZ_EXACT, &h, NULL), WRC_OK);
+    /* Midpoint rule over the bounding box, 3000 x 3000 cells. */
+    const int n = 3000;
+    double sum = 0.0, dx = 2 * h.a / n, dy = 2 * h.b / n;
+    for (int i = 0; i < n; i++) {
+        double y = -h.b + (i + 0.5) * dy;
+        for (int j = 0; j < n; j++) {
+            double x = -h.a + (j + 0.5) * dx;
+            double q = 1.0 - (x / h.a) * (x / h.a) - (y / h.b) * (y / h.b);
+            if (q > 0)
+                sum += h.peak_pressure * sqrt(q);
+        }
+    }
+    assert_close(sum * dx * dy, in.load, 1e-4, 0);
+}
+
+static void radii_follow_the_paper(void **state)
+{
+    (void)state;
+    /* Eq. (5)-(7): A + B = (1/R - 1/Rw + 1/Rr) / 2, r_mn = (A - B) / (A + B). */
+    wrc_hertz_input in = input_ab(0, 0);
+    in.geometry.kind = WRC_GEOMETRY_RADII;
+    in.geometry.rolling_radius = 0.46;
+    in.geometry.wheel_radius = 0.8; /* concave tread */
+    in.geometry.rail_radius = 0.3;
+    wrc_hertz_result h;
+    assert_int_equal(wrc_hertz(&in, WRC_HERTZ_EXACT, &h, NULL), WRC_OK);
+    double sum = 0.5 * (1 / 0.46 - 1 / 0.8 + 1 / 0.3), diff = 0.5 * (1 / 0.46 + 1 / 0.8 - 1 / 0.3);
+    assert_close(h.curvature_a + h.curvature_b, sum, 1e-14, 0);
+    assert_close(h.curvature_a - h.curvature_b, diff, 1e-14, 0);
+    assert_close(cos(h.theta), fabs(diff / sum), 1e-12, 0);
+}
+
+static void table_error_below_limit_over_its_range(void **state)
+{
+    (void)state;
+    uint64_t seed = 20261212;
+    test_rng rng = {seed};
+    double worst = 0.0, worst_theta = 0.0;
+    for (int i = 0; i < 20000; i++) {
+        /* half the samples uniform, half crowded towards the elongated end */
+        double u = rng_uniform(&rng, 0, 1);
+        double theta = (i % 2 ? 5.0 + 85.0 * u : 5.0 + 10.0 * u * u) * deg;
+        double mt, nt, rt, me, ne, re;
+        assert_int_equal(wrc_hertz_coefficients(theta, WRC_HERTZ_TABLE, &mt, &nt, &rt, NULL), WRC_OK);
+        assert_int_equal(wrc_hertz_coefficients(theta, WRC_HERTZ_EXACT, &me, &ne, &re, NULL), WRC_OK);
+        double e = fmax(fabs(mt / me - 1), fmax(fabs(nt / ne - 1), fabs(rt / re - 1)));
+        if (e > worst) {
+            worst = e;
+            worst_theta = theta;
+        }
+    }
+    print_message("table vs exact (seed %llu): max relative error %.3g at %.3f deg\n",
+                  (unsigned long long)seed, worst, worst_theta / deg);
+    assert_true(worst < WRC_HERTZ_TABLE_MAX_REL_ERROR);
+    /* and the ends of the range are accepted, beyond it refused */
+    double m, n, r;
+    assert_int_equal(wrc_hertz_coefficients(90 * deg, WRC_HERTZ_TABLE, &m, &n, &r, NULL), WRC_OK);
+    assert_close(m, 1.0, 1e-12, 0);
+    assert_int_equal(wrc_hertz_coefficients(WRC_HERTZ_TABLE_THETA_MIN_DEG * deg, WRC_HERTZ_TABLE,
+                                            &m, &n, &r, NULL),
+                     WRC_OK);
+    wrc_error e;
+    m = -1;
+    assert_int_equal(wrc_hertz_coefficients(4.9 * deg, WRC_HERTZ_TABLE, &m, &n, &r, &e),
+                     WRC_OUT_OF_RANGE);
+    assert_non_null(strstr(e.message, "theta"));
+    assert_true(m == -1);
+    assert_int_equal(wrc_hertz_coefficients(4.9 * deg, WRC_HERTZ_EXACT, &m, &n, &r, NULL), WRC_OK);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(elliptic_integrals_known_values),
+        cmocka_unit_test(exact_coefficients_match_reference),
+        cmocka_unit_test(circle_is_round),
+        cmocka_unit_test(swapping_curvatures_swaps_axes),
+        cmocka_unit_test(contact_check_case),
+        cmocka_unit_test(pressure_integrates_to_load),
+        cmocka_unit_test(radii_follow_the_paper),
+        cmocka_unit_test(table_error_below_limit_over_its_range),
+    };
+    return cmocka_run_group_tests_name("hertz", tests, NULL, NULL);
+}

@@ -1,0 +1,100 @@
+/* Kalker's coefficients: the published rows, the interpolated values at nu = 0.28, and
+ * C11 = C22 at nu = 0. */
+#include <stdlib.h>
+
+#include "test_util.h"
+
+static void table_rows_reproduced(void **state)
+{
+    (void)state;
+    /* The CSV in data/ is the provenance copy; the library's table must equal it. */
+    FILE *f = fopen(WRC_DATA_DIR "/kalker-creep-coefficients.csv", "r");
+    assert_non_null(f);
+    char line[512];
+    int rows = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#' || strncmp(line, "case", 4) == 0)
+            continue;
+        char kind[16];
+        double g, v[9];
+        int n = sscanf(line, "%15[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", kind, &g, &v[0],
+                       &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8]);
+        assert_int_equal(n, 11);
+        double ratio = strcmp(kind, "a_le_b") == 0 ? g : 1.0 / g;
+        static const double nus[3] = {0.0, 0.25, 0.5};
+        for (int k = 0; k < 3; k++) {
+            wrc_creep_coefficients c;
+            assert_int_equal(wrc_kalker_coefficients(ratio, nus[k], &c, NULL), WRC_OK);
+            assert_close(c.c11, v[0 + k], 1e-13, 0);
+            assert_close(c.c22, v[3 + k], 1e-13, 0);
+            assert_close(c.c23, v[6 + k], 1e-13, 0);
+        }
+        rows++;
+    }
+    fclose(f);
+    assert_int_equal(rows, 19);
+}
+
+static void interpolated_values_at_nu_028(void **state)
+{
+    (void)state;
+    static const double want[5][4] = {
+        {0.2, 3.4959, 2.6341, 0.6218}, {0.5, 3.7335, 3.0256, 0.9435}, {1.0, 4.2262, 3.7049, 1.4881},
+        {2.0, 5.2037, 4.9715, 2.6566}, {5.0, 7.8916, 8.3085, 6.7593},
+    };
+    for (int i = 0; i < 5; i++) {
+        wrc_creep_coefficients c;
+        assert_int_equal(wrc_kalker_coefficients(want[i][0], 0.28, &c, NULL), WRC_OK);
+        assert_close(c.c11, want[i][1], 0, 1e-4);
+        assert_close(c.c22, want[i][2], 0, 1e-4);
+        assert_close(c.c23, want[i][3], 0, 1e-4);
+    }
+}
+
+static void c11_equals_c22_at_nu_0(void **state)
+{
+    (void)state;
+    for (double r = 0.1; r <= 10.0; r *= 1.07) {
+        wrc_creep_coefficients c;
+        assert_int_equal(wrc_kalker_coefficients(r, 0.0, &c, NULL), WRC_OK);
+        assert_close(c.c11, c.c22, 1e-15, 0);
+    }
+}
+
+static void continuous_across_rows_and_at_circle(void **state)
+{
+    (void)state;
+    /* Linear interpolation is continuous: no jump at a/b = 1 from either branch. */
+    wrc_creep_coefficients lo, hi;
+    assert_int_equal(wrc_kalker_coefficients(1.0 - 1e-9, 0.28, &lo, NULL), WRC_OK);
+    assert_int_equal(wrc_kalker_coefficients(1.0 + 1e-9, 0.28, &hi, NULL), WRC_OK);
+    assert_close(lo.c11, hi.c11, 1e-7, 0);
+    assert_close(lo.c23, hi.c23, 1e-7, 0);
+}
+
+static void outside_the_table_is_refused(void **state)
+{
+    (void)state;
+    wrc_creep_coefficients c = {-1, -1, -1};
+    wrc_error e;
+    assert_int_equal(wrc_kalker_coefficients(0.09, 0.28, &c, &e), WRC_OUT_OF_RANGE);
+    assert_string_equal(e.field, "a_over_b");
+    assert_int_equal(wrc_kalker_coefficients(10.5, 0.28, &c, &e), WRC_OUT_OF_RANGE);
+    assert_int_equal(wrc_kalker_coefficients(1.0, -0.1, &c, &e), WRC_OUT_OF_RANGE);
+    assert_string_equal(e.field, "poisson");
+    assert_int_equal(wrc_kalker_coefficients(NAN, 0.28, &c, &e), WRC_INVALID_ARGUMENT);
+    assert_int_equal(wrc_kalker_coefficients(1.0, 0.28, NULL, &e), WRC_NULL_POINTER);
+    assert_true(c.c11 == -1 && c.c22 == -1 && c.c23 == -1);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(table_rows_reproduced),
+        cmocka_unit_test(interpolated_values_at_nu_028),
+        cmocka_unit_test(c11_equals_c22_at_nu_0),
+        cmocka_unit_test(continuous_across_rows_and_at_circle),
+        cmocka_unit_test(outside_the_table_is_refused),
+    };
+    return cmocka_run_group_tests_name("kalker", tests, NULL, NULL);
+}
