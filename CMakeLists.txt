@@ -113,6 +113,9 @@ if(WRC_BUILD_TOOLS)
     set_target_properties(wrc_bench PROPERTIES OUTPUT_NAME bench)
     target_include_directories(wrc_bench PRIVATE src/core)
     target_link_libraries(wrc_bench PRIVATE wrc_static wrc_warnings m ${WRC_LINK})
+    string(TOUPPER "${CMAKE_BUILD_TYPE}" WRC_BT)
+    target_compile_definitions(wrc_bench PRIVATE
+      WRC_BENCH_FLAGS="${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${WRC_BT}}")
   endif()
   install(TARGETS wrc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
@@ -131,6 +134,9 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/wrcConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/wrcConfig.cmake ${PROJECT_BINARY_DIR}/wrcConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wrc)
+# The .pc file finds its prefix from its own place, so an installed tree can be moved.
+file(RELATIVE_PATH WRC_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" WRC_PC_TO_PREFIX "${WRC_PC_TO_PREFIX}")
 configure_file(cmake/wrc.pc.in ${PROJECT_BINARY_DIR}/wrc.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/wrc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 

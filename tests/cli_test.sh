@@ -1,2 +1,78 @@
 #!/bin/bash
-exit 0
+# The wrc command line: good commands succeed with the documented keys, bad flags and values
+# exit non-zero with a message naming them. Usage: cli_test.sh WRC_BINARY WORK_DIR
+set -u
+wrc=$1
+work=$2
+mkdir -p "$work"
+passed=0 failed=0
+ok() { passed=$((passed + 1)); }
+bad() { echo "FAIL: $*"; failed=$((failed + 1)); }
+
+# expect_fail "pattern in stderr" args...: non-zero exit and the pattern on stderr
+expect_fail() {
+    local pattern=$1
+    shift
+    local err
+    if err=$("$wrc" "$@" 2>&1 >/dev/null); then
+        bad "wrc $* exited 0"
+    elif ! grep -q -- "$pattern" <<<"$err"; then
+        bad "wrc $*: stderr lacks '$pattern': $err"
+    else
+        ok
+    fi
+}
+# expect_ok "pattern in stdout" args...
+expect_ok() {
+    local pattern=$1
+    shift
+    local out
+    if ! out=$("$wrc" "$@" 2>&1); then
+        bad "wrc $* failed: $out"
+    elif ! grep -q -- "$pattern" <<<"$out"; then
+        bad "wrc $*: output lacks '$pattern': $out"
+    else
+        ok
+    fi
+}
+
+steel="--load 82000 --young 2.0992e11 --poisson 0.28"
+for cmd in backends hertz solve; do expect_ok "usage: wrc $cmd" $cmd --help; done
+expect_ok "usage: wrc" --help
+expect_ok '"name": "serial", "compiled": true, "available": true' backends --json
+expect_ok '"a": 0.0080000' hertz $steel --curvatures 0.8464,2.406 --hertz exact --json
+expect_ok '"b": 0.0040001' hertz $steel --curvatures 0.8464,2.406 --json
+for key in a b Fx Fy Mz adhesion backend; do
+    expect_ok "\"$key\": " solve $steel --friction 0.3 --curvatures 0.8464,2.406 \
+        --creepage 1e-3,0,0 --json
+done
+expect_ok "Fx = " solve $steel --friction 0.3 --radii 0.46,inf,0.3 --creepage 1e-3,1e-3,0.1 \
+    --grid 20x15 --bound parabolic --precision float --backend serial
+
+# a batch from CSV, with header-named columns in any order
+printf 'xi,N,A,B,f\n0.001,82000,0.8464,2.406,0.3\n-0.002,60000,1.0,1.5,0.25\n' >"$work/in.csv"
+expect_ok "2 contacts" solve --input "$work/in.csv" --output "$work/out.csv" --young 2.0992e11 \
+    --poisson 0.28
+if [ "$(wc -l <"$work/out.csv")" = 3 ] && head -1 "$work/out.csv" | grep -q "index,a,b,Fx,Fy,Mz,adhesion"; then ok; else bad "out.csv malformed"; fi
+if awk -F, 'NR==2 && $4 < 0 {f=1} NR==3 && $4 > 0 {g=1} END {exit !(f && g)}' "$work/out.csv"; then ok; else bad "out.csv forces have wrong signs"; fi
+
+# bad flags and values
+expect_fail "unknown command 'frobnicate'" frobnicate
+expect_fail "unknown option '--lod'" solve --lod 1
+expect_fail "unknown option '--bogus'" backends --bogus
+expect_fail "--load: 'abc' is not a number" hertz --load abc --young 1 --poisson 0.3 --curvatures 1,1
+expect_fail "--curvatures" hertz $steel --curvatures 1
+expect_fail "--grid: '10by10'" solve $steel --friction 0.3 --curvatures 1,2 --creepage 0,0,0 --grid 10by10
+expect_fail "--grid: '0x10'" solve $steel --friction 0.3 --curvatures 1,2 --creepage 0,0,0 --grid 0x10
+expect_fail "--bound: 'square'" solve $steel --friction 0.3 --curvatures 1,2 --creepage 0,0,0 --bound square
+expect_fail "--creepage needs a value" solve $steel --creepage
+expect_fail "are required" solve --load 1
+expect_fail "WRC_INVALID_ARGUMENT: contacts\[0\].load" solve --load -5 --young 2e11 --poisson 0.3 \
+    --friction 0.3 --curvatures 1,2 --creepage 0,0,0
+expect_fail "WRC_INVALID_ARGUMENT: poisson" hertz --load 5 --young 2e11 --poisson 0.7 --curvatures 1,2
+expect_fail "WRC_UNKNOWN_BACKEND" solve $steel --friction 0.3 --curvatures 1,2 --creepage 0,0,0 --backend warp
+printf 'xi,N\nx,82000\n' >"$work/bad.csv"
+expect_fail "column 'xi': 'x' is not a number" solve --input "$work/bad.csv" --output "$work/o.csv" $steel --friction 0.3 --curvatures 1,2
+
+echo "cli: $passed passed, $failed failed"
+[ "$failed" = 0 ]

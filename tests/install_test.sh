@@ -1,2 +1,18 @@
 #!/bin/bash
-exit 0
+# Installs the build tree into a scratch prefix and builds a small program against it,
+# through the CMake package and through pkg-config.
+# Usage: install_test.sh BUILD_DIR CONSUMER_SOURCE WORK_DIR C_COMPILER
+set -eu
+build=$1 src=$2 work=$3 cc=$4
+rm -rf "$work"
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+cmake -S "$src" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_C_COMPILER="$cc" >/dev/null
+cmake --build "$work/consumer" >/dev/null
+LD_LIBRARY_PATH="$work/prefix/lib:$work/prefix/lib64:${LD_LIBRARY_PATH:-}" "$work/consumer/consumer"
+"$work/consumer/consumer_static"
+pcdir=$(dirname "$(find "$work/prefix" -name wrc.pc | head -1)")
+flags=$(PKG_CONFIG_PATH="$pcdir" pkg-config --cflags --libs wrc)
+# shellcheck disable=SC2086
+"$cc" "$src/main.c" -o "$work/pc_consumer" $flags -lm
+LD_LIBRARY_PATH="$work/prefix/lib:$work/prefix/lib64:${LD_LIBRARY_PATH:-}" "$work/pc_consumer"
+echo "install: 3 passed, 0 failed"

@@ -1,1 +1,257 @@
-int main(void){return 0;}
+#define _POSIX_C_SOURCE 200809L /* setenv */
+/* Bad input: every refusal has its documented status, names the field, and leaves the
+ * outputs untouched. Also the status strings, the version and backend selection. */
+#include <stdlib.h>
+
+#include "test_util.h"
+
+static wrc_solver *serial(void)
+{
+    wrc_options o;
+    wrc_options_init(&o);
+    o.backend = "serial";
+    wrc_solver *s;
+    assert_int_equal(wrc_solver_create(&o, &s, NULL), WRC_OK);
+    return s;
+}
+
+/* Solves one contact expected to fail; checks status, field and untouched output. */
+static void expect_refused(wrc_solver *s, const wrc_contact *c, wrc_status want,
+                           const char *field)
+{
+    wrc_result r, sentinel;
+    memset(&r, 0x33, sizeof r);
+    memset(&sentinel, 0x33, sizeof sentinel);
+    wrc_status got = wrc_solve(s, c, 1, &r, NULL);
+    const wrc_error *e = wrc_solver_last_error(s);
+    if (got != want || strcmp(e->field, field) != 0)
+        print_error("want %s on '%s', got %s on '%s': %s\n", wrc_status_name(want), field,
+                    wrc_status_name(got), e->field, e->message);
+    assert_int_equal(got, want);
+    assert_string_equal(e->field, field);
+    assert_non_null(strstr(e->message, field));
+    assert_int_equal(e->status, want);
+    assert_memory_equal(&r, &sentinel, sizeof r);
+}
+
+static void contact_fields_are_checked(void **state)
+{
+    (void)state;
+    wrc_solver *s = serial();
+    const double bad_numbers[] = {NAN, INFINITY, -INFINITY};
+    for (int k = 0; k < 3; k++) {
+        double v = bad_numbers[k];
+        wrc_contact c = test_contact(0, 0, 0);
+        c.load = v;
+        expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].load");
+        c = test_contact(0, 0, 0);
+        c.young = v;
+        expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].young");
+        c = test_contact(0, 0, 0);
+        c.poisson = v;
+        expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].poisson");
+        c = test_contact(0, 0, 0);
+        c.friction = v;
+        expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].friction");
+        c = test_contact(v, 0, 0);
+        expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].xi");
+        c = test_contact(0, v, 0);
+        expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].eta");
+        c = test_contact(0, 0, v);
+        expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].phi");
+        c = test_contact(0, 0, 0);
+        c.shear = v;
+        expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].shear");
+    }
+    wrc_contact c = test_contact(0, 0, 0);
+    c.load = 0.0;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].load");
+    c.load = -5.0;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].load");
+    c = test_contact(0, 0, 0);
+    c.young = 0.0;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].young");
+    c = test_contact(0, 0, 0);
+    c.poisson = 0.5;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].poisson");
+    c.poisson = -1.0;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].poisson");
+    c.poisson = -0.2; /* a valid material, but beyond Kalker's table */
+    expect_refused(s, &c, WRC_OUT_OF_RANGE, "contacts[0].poisson");
+    c = test_contact(0, 0, 0);
+    c.friction = -0.1;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].friction");
+    wrc_solver_destroy(s);
+}
+
+static void geometry_is_checked(void **state)
+{
+    (void)state;
+    wrc_solver *s = serial();
+    wrc_contact c = test_contact(0, 0, 0);
+    c.geometry.wheel_radius = 0.2; /* concave throat tighter than the rail: A + B < 0 */
+    c.geometry.rail_radius = 0.3;
+    c.geometry.rolling_radius = 10.0;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].geometry");
+    c = test_contact(0, 0, 0);
+    c.geometry.rolling_radius = NAN;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].geometry.rolling_radius");
+    c = test_contact(0, 0, 0);
+    c.geometry.rail_radius = -0.3;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].geometry.rail_radius");
+    c = test_contact(0, 0, 0);
+    c.geometry.kind = WRC_GEOMETRY_CURVATURES;
+    c.geometry.curvature_a = -1.0;
+    c.geometry.curvature_b = 0.5;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].geometry");
+    c.geometry.curvature_a = 1.0;
+    c.geometry.curvature_b = 200.0; /* a/b far beyond 10 */
+    expect_refused(s, &c, WRC_OUT_OF_RANGE, "contacts[0].geometry");
+    c.geometry.kind = (wrc_geometry_kind)42;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].geometry.kind");
+    c.geometry.kind = WRC_GEOMETRY_SEMI_AXES;
+    c.geometry.semi_axis_a = 0.006;
+    c.geometry.semi_axis_b = 0.0;
+    expect_refused(s, &c, WRC_INVALID_ARGUMENT, "contacts[0].geometry.semi_axis_b");
+    c.geometry.semi_axis_b = 0.0001;
+    expect_refused(s, &c, WRC_OUT_OF_RANGE, "contacts[0].geometry");
+    wrc_solver_destroy(s);
+}
+
+static void null_pointers_and_empty_batch(void **state)
+{
+    (void)state;
+    wrc_solver *s = serial();
+    wrc_contact c = test_contact(0, 0, 0);
+    wrc_result r;
+    assert_int_equal(wrc_solve(NULL, &c, 1, &r, NULL), WRC_NULL_POINTER);
+    assert_int_equal(wrc_solve(s, NULL, 1, &r, NULL), WRC_NULL_POINTER);
+    assert_string_equal(wrc_solver_last_error(s)->field, "contacts");
+    assert_int_equal(wrc_solve(s, &c, 1, NULL, NULL), WRC_NULL_POINTER);
+    assert_string_equal(wrc_solver_last_error(s)->field, "results");
+    assert_int_equal(wrc_solve(s, &c, 0, &r, NULL), WRC_EMPTY_BATCH);
+    assert_string_equal(wrc_solver_last_error(s)->field, "n");
+    /* a success clears the error */
+    assert_int_equal(wrc_solve(s, &c, 1, &r, NULL), WRC_OK);
+    assert_int_equal(wrc_solver_last_error(s)->status, WRC_OK);
+    wrc_solver_destroy(s);
+    wrc_solver_destroy(NULL);
+    assert_null(wrc_solver_last_error(NULL));
+
+    wrc_hertz_result h;
+    memset(&h, 0x11, sizeof h);
+    wrc_hertz_result sentinel = h;
+    wrc_error e;
+    assert_int_equal(wrc_hertz(NULL, WRC_HERTZ_TABLE, &h, &e), WRC_NULL_POINTER);
+    wrc_hertz_input in = {1e4, 2.1e11, 0.28, {0}};
+    assert_int_equal(wrc_hertz(&in, WRC_HERTZ_TABLE, NULL, &e), WRC_NULL_POINTER);
+    /* zero curvatures: A + B = 0 */
+    assert_int_equal(wrc_hertz(&in, WRC_HERTZ_TABLE, &h, &e), WRC_INVALID_ARGUMENT);
+    assert_non_null(strstr(e.message, "A + B"));
+    in.geometry.curvature_a = 1;
+    in.geometry.curvature_b = 1;
+    in.poisson = 0.7;
+    assert_int_equal(wrc_hertz(&in, WRC_HERTZ_TABLE, &h, &e), WRC_INVALID_ARGUMENT);
+    assert_string_equal(e.field, "poisson");
+    assert_memory_equal(&h, &sentinel, sizeof h);
+}
+
+static void options_are_checked(void **state)
+{
+    (void)state;
+    wrc_options o;
+    wrc_solver *s = (wrc_solver *)&o; /* must be reset to NULL on failure */
+    wrc_error e;
+    const int bad_grids[][2] = {{0, 10}, {10, 0}, {-3, 10}, {WRC_GRID_MAX + 1, 10}, {10, 100000}};
+    const wrc_status want[] = {WRC_INVALID_ARGUMENT, WRC_INVALID_ARGUMENT, WRC_INVALID_ARGUMENT,
+                               WRC_OUT_OF_RANGE, WRC_OUT_OF_RANGE};
+    for (int k = 0; k < 5; k++) {
+        wrc_options_init(&o);
+        o.backend = "serial";
+        o.grid_x = bad_grids[k][0];
+        o.grid_y = bad_grids[k][1];
+        assert_int_equal(wrc_solver_create(&o, &s, &e), want[k]);
+        assert_null(s);
+        assert_non_null(strstr(e.field, "grid"));
+    }
+    wrc_options_init(&o);
+    o.backend = "quantum";
+    assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_UNKNOWN_BACKEND);
+    assert_non_null(strstr(e.message, "quantum"));
+    wrc_options_init(&o);
+    o.threads = -1;
+    assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_INVALID_ARGUMENT);
+    assert_string_equal(e.field, "options.threads");
+    wrc_options_init(&o);
+    o.bound = (wrc_bound)7;
+    assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_INVALID_ARGUMENT);
+    assert_int_equal(wrc_solver_create(NULL, &s, &e), WRC_NULL_POINTER);
+    assert_int_equal(wrc_solver_create(&o, NULL, &e), WRC_NULL_POINTER);
+    /* a backend that is not built or cannot run is an error, never a silent fallback */
+    for (size_t k = 0; k < wrc_backend_count(); k++) {
+        wrc_backend_info info;
+        assert_int_equal(wrc_backend_query(k, &info), WRC_OK);
+        if (info.available)
+            continue;
+        wrc_options_init(&o);
+        o.backend = info.name;
+        assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_BACKEND_UNAVAILABLE);
+        assert_true(strlen(info.reason) > 0);
+    }
+    assert_int_equal(wrc_backend_query(wrc_backend_count(), NULL), WRC_NULL_POINTER);
+}
+
+static void auto_follows_the_environment(void **state)
+{
+    (void)state;
+    wrc_options o;
+    wrc_options_init(&o);
+    wrc_solver *s;
+    wrc_error e;
+    setenv("WRC_BACKEND", "serial", 1);
+    assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_OK);
+    assert_string_equal(wrc_solver_backend(s), "serial");
+    wrc_solver_destroy(s);
+    setenv("WRC_BACKEND", "nonsense", 1);
+    assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_UNKNOWN_BACKEND);
+    assert_non_null(strstr(e.message, "WRC_BACKEND"));
+    /* the variable overrides "auto" only */
+    o.backend = "serial";
+    assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_OK);
+    wrc_solver_destroy(s);
+    unsetenv("WRC_BACKEND");
+}
+
+static void statuses_and_version(void **state)
+{
+    (void)state;
+    static const wrc_status all[] = {
+#define WRC_STATUS_LIST_(name, value, text) WRC_##name,
+        WRC_STATUS_MAP(WRC_STATUS_LIST_)
+#undef WRC_STATUS_LIST_
+    };
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
+        assert_true(strncmp(wrc_status_name(all[i]), "WRC_", 4) == 0);
+        assert_true(strlen(wrc_status_string(all[i])) > 5);
+        for (size_t j = 0; j < i; j++)
+            assert_true(strcmp(wrc_status_name(all[i]), wrc_status_name(all[j])) != 0);
+    }
+    assert_int_equal(WRC_OK, 0);
+    assert_string_equal(wrc_status_name(WRC_INVALID_ARGUMENT), "WRC_INVALID_ARGUMENT");
+    assert_string_equal(wrc_status_name((wrc_status)12345), "WRC_UNKNOWN_STATUS");
+    assert_int_equal(wrc_version_number(), WRC_VERSION_NUMBER);
+    assert_string_equal(wrc_version(), WRC_VERSION_STRING);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(contact_fields_are_checked),
+        cmocka_unit_test(geometry_is_checked),
+        cmocka_unit_test(null_pointers_and_empty_batch),
+        cmocka_unit_test(options_are_checked),
+        cmocka_unit_test(auto_follows_the_environment),
+        cmocka_unit_test(statuses_and_version),
+    };
+    return cmocka_run_group_tests_name("errors", tests, NULL, NULL);
+}

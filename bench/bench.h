@@ -1,0 +1,40 @@
+/* bench: timings of libwrc per simulation step. Shared pieces of its modes. */
+#ifndef WRC_BENCH_H
+#define WRC_BENCH_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include <wrc/wrc.h>
+
+typedef struct bench_args {
+    int quick;          /* a smoke run: few repetitions, small sizes */
+    double seconds;     /* time budget per measured configuration */
+    const char *json;   /* write the records here (NULL: none) */
+    const char *backend;/* only this backend (NULL: every available) */
+    int threads;
+} bench_args;
+
+/* Wall-clock seconds, monotonic. */
+double bench_now(void);
+/* Sorts samples in place and returns the q-quantile (0..1). */
+double bench_quantile(double *samples, size_t n, double q);
+/* A realistic, deterministic stream of contacts: loads, geometry and creepages varying
+ * around a running wheel's, with partial slip. */
+void bench_contacts(wrc_contact *c, size_t n, unsigned seed);
+
+typedef struct bench_timing {
+    double median, p99, p999, min; /* seconds per call */
+    size_t calls;
+} bench_timing;
+/* Times wrc_solve(solver, c, n) call by call for about `seconds`. */
+int bench_time_solve(wrc_solver *s, const wrc_contact *c, size_t n, wrc_result *r,
+                     double seconds, size_t min_calls, bench_timing *t);
+
+/* The JSON record stream: bench_json_open() writes the header with the environment. */
+FILE *bench_json_open(const char *path, const char *mode);
+void bench_json_close(FILE *f);
+const char *bench_compiler(void);
+
+int bench_steps(const bench_args *a);
+
+#endif
