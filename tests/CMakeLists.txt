@@ -28,6 +28,11 @@ if(WRC_BUILD_TOOLS)
   set_tests_properties(cli PROPERTIES LABELS cli)
 endif()
 
+set(WRC_CONSUMER_FLAGS "")
+if(WRC_SANITIZE)
+  set(WRC_CONSUMER_FLAGS "-fsanitize=${WRC_SANITIZE}")
+endif()
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
-  ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CURRENT_BINARY_DIR}/install ${CMAKE_C_COMPILER})
+  ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${CMAKE_CURRENT_BINARY_DIR}/install ${CMAKE_C_COMPILER}
+  "${WRC_CONSUMER_FLAGS}")
 set_tests_properties(install PROPERTIES LABELS install)
