@@ -56,7 +56,7 @@ add_custom_command(
 set(WRC_SOURCES
   src/core/status.c src/core/elliptic.c src/core/hertz.c src/core/kalker.c
   src/core/creepage.c src/core/validate.c src/core/fastsim_ref.c src/core/registry.c
-  src/core/solver.c ${WRC_HERTZ_TABLE_C}
+  src/core/solver.c src/core/amdahl.c ${WRC_HERTZ_TABLE_C}
   src/serial/serial.c)
 set(WRC_DEFINITIONS "")
 set(WRC_LINK m)

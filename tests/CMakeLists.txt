@@ -8,7 +8,7 @@ function(wrc_test name)
   target_compile_definitions(${name} PRIVATE WRC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endfunction()
 
-foreach(t test_hertz test_kalker test_creepage test_errors)
+foreach(t test_hertz test_kalker test_creepage test_errors test_amdahl)
   wrc_test(${t})
   add_test(NAME ${t} COMMAND ${t})
   set_tests_properties(${t} PROPERTIES LABELS core)
@@ -21,6 +21,22 @@ foreach(backend serial openmp opencl fpgaemu)
   set_tests_properties(conformance_${backend} PROPERTIES SKIP_RETURN_CODE 77
     LABELS "conformance;${backend}")
 endforeach()
+
+# Variants: single precision, and each of the openmp backend's strategies.
+foreach(variant "serial float" "openmp float" "openmp double rows" "openmp double contacts")
+  string(REPLACE " " "_" vname "${variant}")
+  separate_arguments(vargs UNIX_COMMAND "${variant}")
+  list(GET vargs 0 vbackend)
+  add_test(NAME conformance_${vname} COMMAND test_conformance ${vargs})
+  set_tests_properties(conformance_${vname} PROPERTIES SKIP_RETURN_CODE 77
+    LABELS "conformance;${vbackend}")
+endforeach()
+
+find_package(Threads REQUIRED)
+wrc_test(test_openmp)
+target_link_libraries(test_openmp PRIVATE Threads::Threads)
+add_test(NAME test_openmp COMMAND test_openmp)
+set_tests_properties(test_openmp PROPERTIES SKIP_RETURN_CODE 77 LABELS openmp)
 
 if(WRC_BUILD_TOOLS)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wrc_cli>

@@ -8,13 +8,16 @@
 
 static const char *backend = "serial";
 static wrc_precision precision = WRC_PRECISION_DOUBLE;
+static wrc_strategy strategy = WRC_STRATEGY_AUTO;
 
 /* Agreement with the serial double reference, relative to f N (forces), f N a (moment). */
 static double ref_tol(void)
 {
     if (precision == WRC_PRECISION_FLOAT)
         return 1e-5;
-    return strcmp(backend, "serial") == 0 ? 0.0 : 1e-10;
+    if (strcmp(backend, "serial") == 0)
+        return 0.0;
+    return strcmp(backend, "openmp") == 0 ? 1e-12 : 1e-10;
 }
 
 static wrc_solver *make(const char *name, int gx, int gy, wrc_bound bound, wrc_precision prec,
@@ -28,6 +31,8 @@ static wrc_solver *make(const char *name, int gx, int gy, wrc_bound bound, wrc_p
     o.bound = bound;
     o.precision = prec;
     o.form = form;
+    if (strcmp(name, backend) == 0 && form == WRC_FASTSIM_RESTRUCTURED)
+        o.strategy = strategy; /* the rows strategy has no original form */
     wrc_solver *s = NULL;
     wrc_error e;
     wrc_status st = wrc_solver_create(&o, &s, &e);
@@ -223,7 +228,7 @@ static void reversal_and_mirror_symmetry(void **state)
     assert_close(rr.fx, -r.fx, 0, tol * fn);
     assert_close(rr.fy, -r.fy, 0, tol * fn);
     assert_close(rr.mz, -r.mz, 0, tol * fn * r.a);
-    assert_close(rr.adhesion, r.adhesion, 0, 1e-12);
+    assert_close(rr.adhesion, r.adhesion, 0, tol);
     /* mirroring y: eta, phi -> -eta, -phi reverses Fy and Mz and keeps Fx */
     wrc_contact mir = c;
     mir.eta = -c.eta;
@@ -232,7 +237,7 @@ static void reversal_and_mirror_symmetry(void **state)
     assert_close(rm.fx, r.fx, 0, tol * fn);
     assert_close(rm.fy, -r.fy, 0, tol * fn);
     assert_close(rm.mz, -r.mz, 0, tol * fn * r.a);
-    assert_close(rm.adhesion, r.adhesion, 0, 1e-12);
+    assert_close(rm.adhesion, r.adhesion, 0, tol);
     assert_true(fabs(r.fx) > 1e-3 * fn && fabs(r.fy) > 1e-3 * fn && fabs(r.mz) > 1e-6 * fn * r.a);
     wrc_solver_destroy(s);
 }
@@ -273,7 +278,7 @@ static void matches_the_serial_reference(void **state)
     static wrc_result got[N], want[N];
     for (int k = 0; k < N; k++)
         c[k] = random_contact(&rng);
-    static const int shapes[][2] = {{10, 10}, {17, 12}, {1, 1}, {40, 25}};
+    static const int shapes[][2] = {{10, 10}, {17, 12}, {2, 1}, {40, 25}};
     double worst = 0.0;
     for (int bound = 0; bound < 2; bound++)
         for (size_t g = 0; g < sizeof shapes / sizeof shapes[0]; g++) {
@@ -370,6 +375,8 @@ int main(int argc, char **argv)
         backend = argv[1];
     if (argc > 2 && strcmp(argv[2], "float") == 0)
         precision = WRC_PRECISION_FLOAT;
+    if (argc > 3)
+        strategy = strcmp(argv[3], "rows") == 0 ? WRC_STRATEGY_ROWS : WRC_STRATEGY_CONTACTS;
     size_t k;
     for (k = 0; k < wrc_backend_count(); k++) {
         wrc_backend_info info;
@@ -399,7 +406,8 @@ int main(int argc, char **argv)
         cmocka_unit_test(large_grid_runs),
     };
     char name[64];
-    snprintf(name, sizeof name, "conformance_%s_%s", backend,
-             precision == WRC_PRECISION_FLOAT ? "float" : "double");
+    snprintf(name, sizeof name, "conformance_%s_%s%s%s", backend,
+             precision == WRC_PRECISION_FLOAT ? "float" : "double", argc > 3 ? "_" : "",
+             argc > 3 ? argv[3] : "");
     return cmocka_run_group_tests_name(name, tests, NULL, NULL);
 }

@@ -162,7 +162,7 @@ static void options_are_checked(void **state)
     wrc_options o;
     wrc_solver *s = (wrc_solver *)&o; /* must be reset to NULL on failure */
     wrc_error e;
-    const int bad_grids[][2] = {{0, 10}, {10, 0}, {-3, 10}, {WRC_GRID_MAX + 1, 10}, {10, 100000}};
+    const int bad_grids[][2] = {{1, 10}, {10, 0}, {-3, 10}, {WRC_GRID_MAX + 1, 10}, {10, 100000}};
     const wrc_status want[] = {WRC_INVALID_ARGUMENT, WRC_INVALID_ARGUMENT, WRC_INVALID_ARGUMENT,
                                WRC_OUT_OF_RANGE, WRC_OUT_OF_RANGE};
     for (int k = 0; k < 5; k++) {

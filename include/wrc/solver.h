@@ -30,13 +30,20 @@ typedef enum wrc_fastsim_form {
     WRC_FASTSIM_ORIGINAL = 1      /* one sequential y-loop accumulating T (Fig. 3) */
 } wrc_fastsim_form;
 
+/* How a parallel backend shares out a batch (the openmp backend). */
+typedef enum wrc_strategy {
+    WRC_STRATEGY_AUTO = 0,     /* by work size: see the backend's documentation */
+    WRC_STRATEGY_ROWS = 1,     /* the rows of one contact among the threads (the paper) */
+    WRC_STRATEGY_CONTACTS = 2  /* the contacts of a batch among the threads, one each */
+} wrc_strategy;
+
 #define WRC_GRID_MAX 4096        /* most cells a side */
 #define WRC_THREADS_MAX 1024
 
 typedef struct wrc_options {
     size_t struct_size;          /* set by wrc_options_init(); lets fields be appended */
     const char *backend;         /* "serial", "openmp", "opencl", "fpgaemu" or "auto" */
-    int grid_x;                  /* m0: cells per row along x, 1..WRC_GRID_MAX (10) */
+    int grid_x;                  /* m0: cells per row along x, 2..WRC_GRID_MAX (10) */
     int grid_y;                  /* n0: rows along y, 1..WRC_GRID_MAX (10) */
     wrc_bound bound;             /* WRC_BOUND_ELLIPTIC */
     wrc_hertz_mode hertz_mode;   /* WRC_HERTZ_TABLE */
@@ -44,6 +51,7 @@ typedef struct wrc_options {
     wrc_fastsim_form form;       /* WRC_FASTSIM_RESTRUCTURED */
     int threads;                 /* 0: the machine's cores (parallel backends) */
     const char *device;          /* backend-specific device selector (NULL: default) */
+    wrc_strategy strategy;       /* WRC_STRATEGY_AUTO */
 } wrc_options;
 
 /* Fills the defaults shown above. */

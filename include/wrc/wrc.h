@@ -8,5 +8,6 @@
 #include <wrc/kalker.h>
 #include <wrc/creepage.h>
 #include <wrc/solver.h>
+#include <wrc/amdahl.h>
 
 #endif

@@ -68,9 +68,9 @@ int cli_grid(const char *cmd, const char *flag, const char *text, int *gx, int *
     }
     const char *second = end + 1;
     long y = strtol(second, &end, 10);
-    if (end == second || *end != '\0' || x < 1 || y < 1 || x > WRC_GRID_MAX || y > WRC_GRID_MAX) {
-        fprintf(stderr, "wrc %s: %s: '%s' must be M0xN0 with 1..%d cells a side\n", cmd, flag,
-                text, WRC_GRID_MAX);
+    if (end == second || *end != '\0' || x < 2 || y < 1 || x > WRC_GRID_MAX || y > WRC_GRID_MAX) {
+        fprintf(stderr, "wrc %s: %s: '%s' must be M0xN0 with M0 in 2..%d, N0 in 1..%d\n", cmd,
+                flag, text, WRC_GRID_MAX, WRC_GRID_MAX);
         return 0;
     }
     *gx = (int)x;

@@ -15,20 +15,31 @@
 #undef REAL
 #undef SUFFIX
 
-void wrc__finish_rows(const wrc_prepared *p, const wrc_row_sum *rows, int n_rows, wrc_result *out)
+/* The final summation of the restructured form, in row order and in the precision of the
+ * reference kernel, so that a parallel backend reproduces its bits exactly. */
+#define FINISH(REAL)                                                        \
+    do {                                                                    \
+        REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;                 \
+        for (int r = 0; r < n_rows; r++) {                                  \
+            fx += (REAL)rows[r].fx;                                         \
+            fy += (REAL)rows[r].fy;                                         \
+            mz += (REAL)rows[r].mz;                                         \
+            adhered += (REAL)rows[r].adhered_area;                          \
+            area += (REAL)rows[r].area;                                     \
+        }                                                                   \
+        out->fx = (double)fx;                                               \
+        out->fy = (double)fy;                                               \
+        out->mz = (double)mz;                                               \
+        out->adhesion = area > 0 ? (double)(adhered / area) : 0.0;          \
+    } while (0)
+
+void wrc__finish_rows(const wrc_config *cfg, const wrc_prepared *p, const wrc_row_sum *rows,
+                      int n_rows, wrc_result *out)
 {
-    double fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
-    for (int r = 0; r < n_rows; r++) {
-        fx += rows[r].fx;
-        fy += rows[r].fy;
-        mz += rows[r].mz;
-        adhered += rows[r].adhered_area;
-        area += rows[r].area;
-    }
-    out->fx = fx;
-    out->fy = fy;
-    out->mz = mz;
-    out->adhesion = area > 0 ? adhered / area : 0.0;
+    if (cfg->precision == WRC_PRECISION_FLOAT)
+        FINISH(float);
+    else
+        FINISH(double);
     out->a = p->a;
     out->b = p->b;
     out->c11 = p->c11;

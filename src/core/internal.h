@@ -53,6 +53,7 @@ typedef struct wrc_config {
     wrc_fastsim_form form;
     int threads;
     const char *device;
+    wrc_strategy strategy;
     /* Discrete normalisation of the pressure: the grid sum of shape(x, y) dx dy / (a b),
      * so that p_z = N shape / (a b S) integrates to N on the grid exactly. Depends only on
      * the grid and the bound. */
@@ -66,6 +67,10 @@ typedef struct wrc_prepared {
     double cx, cy, cs;     /* xi / L1, eta / L2, phi / L3 (eq. 15-18) */
     double c11, c22, c23;
 } wrc_prepared;
+
+/* Hertz part + FASTSIM of one validated contact, as the serial backend does it. */
+void wrc__solve_one(const wrc_config *cfg, const wrc_contact *c, size_t k, wrc_result *out,
+                    const wrc_cells *cells);
 
 /* Checks one contact so that wrc__prepare() cannot fail on it. index names it. */
 wrc_status wrc__validate_contact(const wrc_config *cfg, const wrc_contact *c, size_t index,
@@ -90,8 +95,8 @@ void wrc__fastsim_row(const wrc_config *cfg, const wrc_prepared *p, int r, wrc_r
 void wrc__fastsim_row_float(const wrc_config *cfg, const wrc_prepared *p, int r,
                             wrc_row_sum *s, double *px, double *py, unsigned char *slip);
 /* Result of a contact from its row sums in row order (the final summation). */
-void wrc__finish_rows(const wrc_prepared *p, const wrc_row_sum *rows, int n_rows,
-                      wrc_result *out);
+void wrc__finish_rows(const wrc_config *cfg, const wrc_prepared *p, const wrc_row_sum *rows,
+                      int n_rows, wrc_result *out);
 
 /* ---- backends --------------------------------------------------------------------------- */
 typedef struct wrc_backend_ops {

@@ -89,14 +89,18 @@ static wrc_status check_options(const wrc_options *o, wrc_error *err)
                          o->struct_size);
     if (!o->backend)
         return wrc__fail(err, WRC_NULL_POINTER, "options.backend", NAN, "options.backend is NULL");
-    if (o->grid_x < 1 || o->grid_y < 1 || o->grid_x > WRC_GRID_MAX || o->grid_y > WRC_GRID_MAX) {
-        int bad_x = o->grid_x < 1 || o->grid_x > WRC_GRID_MAX;
-        int v = bad_x ? o->grid_x : o->grid_y;
-        return wrc__fail(err, v < 1 ? WRC_INVALID_ARGUMENT : WRC_OUT_OF_RANGE,
-                         bad_x ? "options.grid_x" : "options.grid_y", (double)v,
-                         "%s = %d: the grid takes 1 to %d cells a side",
-                         bad_x ? "options.grid_x" : "options.grid_y", v, WRC_GRID_MAX);
-    }
+    /* Along x at least 2: a single cell's traction point lies on the trailing edge, where
+     * the pressure vanishes, and FASTSIM would have nothing to integrate. */
+    if (o->grid_x < 2 || o->grid_x > WRC_GRID_MAX)
+        return wrc__fail(err, o->grid_x < 2 ? WRC_INVALID_ARGUMENT : WRC_OUT_OF_RANGE,
+                         "options.grid_x", (double)o->grid_x,
+                         "options.grid_x = %d: the grid takes 2 to %d cells along x", o->grid_x,
+                         WRC_GRID_MAX);
+    if (o->grid_y < 1 || o->grid_y > WRC_GRID_MAX)
+        return wrc__fail(err, o->grid_y < 1 ? WRC_INVALID_ARGUMENT : WRC_OUT_OF_RANGE,
+                         "options.grid_y", (double)o->grid_y,
+                         "options.grid_y = %d: the grid takes 1 to %d rows", o->grid_y,
+                         WRC_GRID_MAX);
     if (o->bound != WRC_BOUND_ELLIPTIC && o->bound != WRC_BOUND_PARABOLIC)
         return wrc__fail(err, WRC_INVALID_ARGUMENT, "options.bound", (double)o->bound,
                          "options.bound = %d is not a wrc_bound", (int)o->bound);
@@ -109,6 +113,10 @@ static wrc_status check_options(const wrc_options *o, wrc_error *err)
     if (o->form != WRC_FASTSIM_RESTRUCTURED && o->form != WRC_FASTSIM_ORIGINAL)
         return wrc__fail(err, WRC_INVALID_ARGUMENT, "options.form", (double)o->form,
                          "options.form = %d is not a wrc_fastsim_form", (int)o->form);
+    if (o->strategy != WRC_STRATEGY_AUTO && o->strategy != WRC_STRATEGY_ROWS &&
+        o->strategy != WRC_STRATEGY_CONTACTS)
+        return wrc__fail(err, WRC_INVALID_ARGUMENT, "options.strategy", (double)o->strategy,
+                         "options.strategy = %d is not a wrc_strategy", (int)o->strategy);
     if (o->threads < 0 || o->threads > WRC_THREADS_MAX)
         return wrc__fail(err, WRC_INVALID_ARGUMENT, "options.threads", (double)o->threads,
                          "options.threads = %d: use 0 (all cores) to %d", o->threads,
@@ -142,6 +150,7 @@ wrc_status wrc_solver_create(const wrc_options *o, wrc_solver **out, wrc_error *
     h->cfg.precision = o->precision;
     h->cfg.form = o->form;
     h->cfg.threads = o->threads;
+    h->cfg.strategy = o->strategy;
     if (o->device) {
         snprintf(h->device_option, sizeof h->device_option, "%s", o->device);
         h->cfg.device = h->device_option;
@@ -215,5 +224,6 @@ void wrc_solver_options(const wrc_solver *h, wrc_options *o)
     o->precision = h->cfg.precision;
     o->form = h->cfg.form;
     o->threads = h->cfg.threads;
+    o->strategy = h->cfg.strategy;
     o->device = h->cfg.device;
 }

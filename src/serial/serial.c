@@ -1,24 +1,29 @@
 /* The serial backend: the reference. Each contact in turn: Hertz part, FASTSIM, sum. */
 #include "../core/internal.h"
 
+void wrc__solve_one(const wrc_config *cfg, const wrc_contact *c, size_t k, wrc_result *out,
+                    const wrc_cells *cells)
+{
+    wrc_prepared p;
+    wrc__prepare(cfg, c, &p);
+    size_t o = wrc__cell_offset(cfg, k);
+    double *px = cells && cells->px ? cells->px + o : NULL;
+    double *py = cells && cells->py ? cells->py + o : NULL;
+    unsigned char *slip = cells && cells->slip ? cells->slip + o : NULL;
+    if (cfg->precision == WRC_PRECISION_FLOAT)
+        wrc__fastsim_ref_float(cfg, &p, out, px, py, slip);
+    else
+        wrc__fastsim_ref(cfg, &p, out, px, py, slip);
+}
+
 static wrc_status serial_solve(void *state, const wrc_config *cfg, const wrc_contact *contacts,
                                size_t n, wrc_result *results, const wrc_cells *cells,
                                wrc_error *err)
 {
     (void)state;
     (void)err;
-    for (size_t k = 0; k < n; k++) {
-        wrc_prepared p;
-        wrc__prepare(cfg, &contacts[k], &p);
-        size_t o = wrc__cell_offset(cfg, k);
-        double *px = cells && cells->px ? cells->px + o : NULL;
-        double *py = cells && cells->py ? cells->py + o : NULL;
-        unsigned char *slip = cells && cells->slip ? cells->slip + o : NULL;
-        if (cfg->precision == WRC_PRECISION_FLOAT)
-            wrc__fastsim_ref_float(cfg, &p, &results[k], px, py, slip);
-        else
-            wrc__fastsim_ref(cfg, &p, &results[k], px, py, slip);
-    }
+    for (size_t k = 0; k < n; k++)
+        wrc__solve_one(cfg, &contacts[k], k, &results[k], cells);
     return WRC_OK;
 }
 

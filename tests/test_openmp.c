@@ -1,0 +1,184 @@
+/* The openmp backend: the serial backend's bits whatever the thread count and strategy,
+ * and handles used from several threads at once. Skips (77) where openmp is not built. */
+#include <pthread.h>
+#include <stdlib.h>
+
+#include "test_util.h"
+
+static wrc_solver *make(const char *backend, int threads, wrc_strategy strategy, int grid,
+                        wrc_precision prec)
+{
+    wrc_options o;
+    wrc_options_init(&o);
+    o.backend = backend;
+    o.threads = threads;
+    o.strategy = strategy;
+    o.grid_x = o.grid_y = grid;
+    o.precision = prec;
+    wrc_solver *s;
+    wrc_error e;
+    wrc_status st = wrc_solver_create(&o, &s, &e);
+    if (st)
+        print_error("%s\n", e.message);
+    assert_int_equal(st, WRC_OK);
+    return s;
+}
+
+static void batch(wrc_contact *c, size_t n, uint64_t seed)
+{
+    test_rng rng = {seed};
+    for (size_t k = 0; k < n; k++) {
+        double m = pow(10.0, rng_uniform(&rng, -5, -1));
+        c[k] = test_contact(m * rng_uniform(&rng, -1, 1), m * rng_uniform(&rng, -1, 1),
+                            20 * m * rng_uniform(&rng, -1, 1));
+        c[k].load = rng_uniform(&rng, 1e4, 1e5);
+    }
+}
+
+static void same_bits_as_serial_for_every_thread_count(void **state)
+{
+    (void)state;
+    enum { N = 37 };
+    wrc_contact c[N];
+    wrc_result want[N], got[N];
+    batch(c, N, 11);
+    static const int grids[] = {10, 24};
+    static const int threads[] = {1, 2, 3, 4, 7};
+    static const wrc_strategy strategies[] = {WRC_STRATEGY_ROWS, WRC_STRATEGY_CONTACTS,
+                                              WRC_STRATEGY_AUTO};
+    for (int p = 0; p < 2; p++)
+        for (int g = 0; g < 2; g++) {
+            wrc_solver *ref = make("serial", 0, WRC_STRATEGY_AUTO, grids[g], (wrc_precision)p);
+            assert_int_equal(wrc_solve(ref, c, N, want, NULL), WRC_OK);
+            for (int t = 0; t < 5; t++)
+                for (int st = 0; st < 3; st++) {
+                    wrc_solver *s = make("openmp", threads[t], strategies[st], grids[g],
+                                         (wrc_precision)p);
+                    /* one contact and the whole batch */
+                    assert_int_equal(wrc_solve(s, c, 1, got, NULL), WRC_OK);
+                    assert_memory_equal(&got[0], &want[0], sizeof got[0]);
+                    assert_int_equal(wrc_solve(s, c, N, got, NULL), WRC_OK);
+                    assert_memory_equal(got, want, sizeof got);
+                    wrc_solver_destroy(s);
+                }
+            wrc_solver_destroy(ref);
+        }
+}
+
+static void cells_match_serial(void **state)
+{
+    (void)state;
+    enum { N = 5, G = 16 };
+    wrc_contact c[N];
+    batch(c, N, 5);
+    static double px[2][N * G * G], py[2][N * G * G];
+    static unsigned char sl[2][N * G * G];
+    wrc_result r[2][N];
+    wrc_solver *ref = make("serial", 0, WRC_STRATEGY_AUTO, G, WRC_PRECISION_DOUBLE);
+    wrc_cells cells0 = {px[0], py[0], sl[0]};
+    assert_int_equal(wrc_solve(ref, c, N, r[0], &cells0), WRC_OK);
+    for (int st = 1; st <= 2; st++) {
+        wrc_solver *s = make("openmp", 3, (wrc_strategy)st, G, WRC_PRECISION_DOUBLE);
+        wrc_cells cells1 = {px[1], py[1], sl[1]};
+        memset(px[1], 0, sizeof px[1]);
+        assert_int_equal(wrc_solve(s, c, N, r[1], &cells1), WRC_OK);
+        assert_memory_equal(px[0], px[1], sizeof px[0]);
+        assert_memory_equal(py[0], py[1], sizeof py[0]);
+        assert_memory_equal(sl[0], sl[1], sizeof sl[0]);
+        wrc_solver_destroy(s);
+    }
+    wrc_solver_destroy(ref);
+}
+
+typedef struct worker {
+    int id;
+    int ok;
+} worker;
+
+static void *work(void *arg)
+{
+    worker *w = arg;
+    enum { N = 200 };
+    wrc_contact *c = malloc(N * sizeof *c);
+    wrc_result *want = malloc(N * sizeof *want), *got = malloc(N * sizeof *got);
+    batch(c, N, 1000 + (uint64_t)w->id);
+    wrc_options o;
+    wrc_options_init(&o);
+    o.backend = "serial";
+    wrc_solver *ref = NULL, *s = NULL;
+    w->ok = wrc_solver_create(&o, &ref, NULL) == WRC_OK;
+    o.backend = "openmp";
+    o.threads = 2;
+    o.strategy = w->id % 2 ? WRC_STRATEGY_ROWS : WRC_STRATEGY_CONTACTS;
+    w->ok = w->ok && wrc_solver_create(&o, &s, NULL) == WRC_OK;
+    w->ok = w->ok && wrc_solve(ref, c, N, want, NULL) == WRC_OK;
+    for (int rep = 0; rep < 20 && w->ok; rep++) {
+        w->ok = wrc_solve(s, c, N, got, NULL) == WRC_OK &&
+                memcmp(got, want, N * sizeof *got) == 0;
+    }
+    wrc_solver_destroy(s);
+    wrc_solver_destroy(ref);
+    free(c);
+    free(want);
+    free(got);
+    return NULL;
+}
+
+static void handles_on_several_threads(void **state)
+{
+    (void)state;
+    enum { T = 4 };
+    pthread_t th[T];
+    worker w[T];
+    for (int i = 0; i < T; i++) {
+        w[i].id = i;
+        w[i].ok = 0;
+        assert_int_equal(pthread_create(&th[i], NULL, work, &w[i]), 0);
+    }
+    for (int i = 0; i < T; i++) {
+        pthread_join(th[i], NULL);
+        assert_true(w[i].ok);
+    }
+}
+
+static void rows_need_the_restructured_form(void **state)
+{
+    (void)state;
+    wrc_options o;
+    wrc_options_init(&o);
+    o.backend = "openmp";
+    o.strategy = WRC_STRATEGY_ROWS;
+    o.form = WRC_FASTSIM_ORIGINAL;
+    wrc_solver *s;
+    wrc_error e;
+    assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_UNSUPPORTED);
+    assert_string_equal(e.field, "options.strategy");
+    o.strategy = (wrc_strategy)9;
+    assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_INVALID_ARGUMENT);
+    /* the device names the thread count */
+    o.strategy = WRC_STRATEGY_AUTO;
+    o.form = WRC_FASTSIM_RESTRUCTURED;
+    o.threads = 3;
+    assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_OK);
+    assert_non_null(strstr(wrc_solver_device(s), "3 threads"));
+    wrc_solver_destroy(s);
+}
+
+int main(void)
+{
+    wrc_backend_info info;
+    for (size_t k = 0; k < wrc_backend_count(); k++) {
+        wrc_backend_query(k, &info);
+        if (strcmp(info.name, "openmp") == 0 && !info.available) {
+            printf("openmp: skipped: %s\n", info.reason);
+            return 77;
+        }
+    }
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(same_bits_as_serial_for_every_thread_count),
+        cmocka_unit_test(cells_match_serial),
+        cmocka_unit_test(handles_on_several_threads),
+        cmocka_unit_test(rows_need_the_restructured_form),
+    };
+    return cmocka_run_group_tests_name("openmp", tests, NULL, NULL);
+}
