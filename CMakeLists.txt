@@ -114,7 +114,7 @@ if(WRC_BUILD_TOOLS)
     target_include_directories(wrc_bench PRIVATE src/core)
     target_link_libraries(wrc_bench PRIVATE wrc_static wrc_warnings m ${WRC_LINK})
     string(TOUPPER "${CMAKE_BUILD_TYPE}" WRC_BT)
-    target_compile_definitions(wrc_bench PRIVATE
+    target_compile_definitions(wrc_bench PRIVATE ${WRC_DEFINITIONS}
       WRC_BENCH_FLAGS="${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${WRC_BT}}")
   endif()
   install(TARGETS wrc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

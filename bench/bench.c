@@ -108,10 +108,12 @@ void bench_json_close(FILE *f)
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: bench [steps] [--quick] [--seconds S] [--backend NAME] [--threads N]\n"
+    fprintf(f, "usage: bench [steps|amdahl] [--quick] [--seconds S] [--backend NAME] [--threads N]\n"
                "             [--json FILE]\n\n"
                "steps: time per simulation step (one wrc_solve call) for every available\n"
                "       backend, small steps and large batches, grids 10x10 to 50x50.\n"
+               "amdahl: speed-up of openmp over serial per strategy and thread count, beside\n"
+               "       equation (21) from the measured Hertz and FASTSIM shares.\n"
                "Timings are wall-clock, per call; --quick is a short smoke run.\n");
 }
 
@@ -144,6 +146,10 @@ int main(int argc, char **argv)
     }
     if (strcmp(mode, "steps") == 0)
         return bench_steps(&a);
+#ifdef WRC_HAVE_OPENMP
+    if (strcmp(mode, "amdahl") == 0)
+        return bench_amdahl(&a);
+#endif
     fprintf(stderr, "bench: unknown mode '%s'\n", mode);
     return 2;
 }

@@ -36,5 +36,6 @@ void bench_json_close(FILE *f);
 const char *bench_compiler(void);
 
 int bench_steps(const bench_args *a);
+int bench_amdahl(const bench_args *a);
 
 #endif

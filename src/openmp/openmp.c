@@ -25,7 +25,7 @@
 #include "../core/internal.h"
 
 #define WRC_OMP_ROWS_MIN_CELLS 400   /* 20 x 20 */
-#define WRC_OMP_INLINE_CELLS 2000    /* e.g. 20 contacts at 10 x 10 */
+#define WRC_OMP_INLINE_CELLS 300     /* 3 contacts at 10 x 10: measured by bench amdahl */
 
 typedef struct omp_state {
     int threads;
