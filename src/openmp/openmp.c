@@ -1,10 +1,12 @@
 /* The OpenMP backend: the paper's row-parallel FASTSIM on threads (section 2.2), or the
  * contacts of a batch shared among threads.
  *
- * rows:     one contact at a time; its Hertz part on one thread, its n0 row processes
- *           split into contiguous blocks of ceil(n0 / n_p) rows (the paper asks
- *           mod(n0, n_p) = 0; other counts work, the largest block sets the pace), then
- *           the row forces summed in row order on one thread. Two barriers per contact.
+ * rows:     the paper's row processes. A chunk of contacts at a time (up to 256, and
+ *           at most 16384 rows): their Hertz parts shared among the threads, then all
+ *           their rows, in contiguous blocks (the paper asks mod(n0, n_p) = 0; other
+ *           counts work, the largest block sets the pace), then each contact's row forces
+ *           summed in row order. Three barriers per chunk, so a batch of small contacts
+ *           does not pay a barrier per contact.
  * contacts: each contact whole on one thread, contiguous blocks of contacts per thread
  *           (static schedule: one boundary per thread can share a cache line of results).
  * auto:     batches of at least n_p contacts go by contacts; fewer contacts go by rows if
@@ -27,10 +29,14 @@
 #define WRC_OMP_ROWS_MIN_CELLS 400   /* 20 x 20 */
 #define WRC_OMP_INLINE_CELLS 300     /* 3 contacts at 10 x 10: measured by bench amdahl */
 
+#define WRC_OMP_CHUNK_CONTACTS 256
+#define WRC_OMP_CHUNK_ROWS 16384
+
 typedef struct omp_state {
     int threads;
-    wrc_row_sum *rows; /* one contact's row forces, for the rows strategy */
-    wrc_prepared prepared;
+    size_t chunk;           /* contacts per chunk of the rows strategy */
+    wrc_row_sum *rows;      /* the chunk's row forces, contact after contact */
+    wrc_prepared *prepared; /* the chunk's Hertz parts */
     char device[64];
 } omp_state;
 
@@ -50,10 +56,18 @@ static wrc_status omp_create(const wrc_config *cfg, void **state, wrc_error *err
     omp_state *s = calloc(1, sizeof *s);
     if (!s)
         return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the openmp state");
-    s->rows = malloc((size_t)cfg->grid_y * sizeof *s->rows);
-    if (!s->rows) {
+    s->chunk = WRC_OMP_CHUNK_ROWS / (size_t)cfg->grid_y;
+    if (s->chunk < 1)
+        s->chunk = 1;
+    if (s->chunk > WRC_OMP_CHUNK_CONTACTS)
+        s->chunk = WRC_OMP_CHUNK_CONTACTS;
+    s->rows = malloc(s->chunk * (size_t)cfg->grid_y * sizeof *s->rows);
+    s->prepared = malloc(s->chunk * sizeof *s->prepared);
+    if (!s->rows || !s->prepared) {
+        free(s->rows);
+        free(s->prepared);
         free(s);
-        return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the row buffer");
+        return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the row buffers");
     }
     s->threads = cfg->threads > 0 ? cfg->threads : omp_get_num_procs();
     snprintf(s->device, sizeof s->device, "cpu, %d threads", s->threads);
@@ -67,6 +81,7 @@ static void omp_destroy(void *state)
     if (!s)
         return;
     free(s->rows);
+    free(s->prepared);
     free(s);
 }
 
@@ -90,40 +105,37 @@ static wrc_strategy choose(const omp_state *s, const wrc_config *cfg, size_t n)
     return WRC_STRATEGY_CONTACTS;
 }
 
-static double *block(double *base, const wrc_config *cfg, size_t k, int r)
-{
-    return base ? base + wrc__cell_offset(cfg, k) + (size_t)r * (size_t)cfg->grid_x : NULL;
-}
-
 static void solve_rows(omp_state *s, const wrc_config *cfg, const wrc_contact *contacts,
                        size_t n, wrc_result *results, const wrc_cells *cells)
 {
     double *px = cells ? cells->px : NULL, *py = cells ? cells->py : NULL;
     unsigned char *slip = cells ? cells->slip : NULL;
-    const int n0 = cfg->grid_y;
+    const long long n0 = cfg->grid_y, m0 = cfg->grid_x;
 #pragma omp parallel num_threads(s->threads)
-    {
-#pragma omp single
-        wrc__prepare(cfg, &contacts[0], &s->prepared);
-        for (size_t k = 0; k < n; k++) {
+    for (size_t base = 0; base < n; base += s->chunk) {
+        const long long count = (long long)(n - base < s->chunk ? n - base : s->chunk);
 #pragma omp for schedule(static)
-            for (int r = 0; r < n0; r++) {
-                unsigned char *sl = slip ? slip + wrc__cell_offset(cfg, k) + (size_t)r * (size_t)cfg->grid_x : NULL;
-                if (cfg->precision == WRC_PRECISION_FLOAT)
-                    wrc__fastsim_row_float(cfg, &s->prepared, r, &s->rows[r], block(px, cfg, k, r),
-                                           block(py, cfg, k, r), sl);
-                else
-                    wrc__fastsim_row(cfg, &s->prepared, r, &s->rows[r], block(px, cfg, k, r),
-                                     block(py, cfg, k, r), sl);
-            }
-            /* the final summation, and the next contact's Hertz part */
-#pragma omp single
-            {
-                wrc__finish_rows(cfg, &s->prepared, s->rows, n0, &results[k]);
-                if (k + 1 < n)
-                    wrc__prepare(cfg, &contacts[k + 1], &s->prepared);
-            }
+        for (long long k = 0; k < count; k++)
+            wrc__prepare(cfg, &contacts[base + (size_t)k], &s->prepared[k]);
+        /* every row of the chunk, contact after contact: contiguous blocks per thread */
+#pragma omp for schedule(static)
+        for (long long i = 0; i < count * n0; i++) {
+            long long k = i / n0;
+            int r = (int)(i % n0);
+            size_t cell = wrc__cell_offset(cfg, base + (size_t)k) + (size_t)(r * m0);
+            if (cfg->precision == WRC_PRECISION_FLOAT)
+                wrc__fastsim_row_float(cfg, &s->prepared[k], r, &s->rows[i],
+                                       px ? px + cell : NULL, py ? py + cell : NULL,
+                                       slip ? slip + cell : NULL);
+            else
+                wrc__fastsim_row(cfg, &s->prepared[k], r, &s->rows[i], px ? px + cell : NULL,
+                                 py ? py + cell : NULL, slip ? slip + cell : NULL);
         }
+        /* the final summations, each in row order */
+#pragma omp for schedule(static)
+        for (long long k = 0; k < count; k++)
+            wrc__finish_rows(cfg, &s->prepared[k], &s->rows[k * n0], (int)n0,
+                             &results[base + (size_t)k]);
     }
 }
 
