@@ -56,10 +56,21 @@ add_custom_command(
 set(WRC_SOURCES
   src/core/status.c src/core/elliptic.c src/core/hertz.c src/core/kalker.c
   src/core/creepage.c src/core/validate.c src/core/fastsim_ref.c src/core/registry.c
-  src/core/solver.c src/core/amdahl.c ${WRC_HERTZ_TABLE_C}
+  src/core/solver.c src/core/amdahl.c src/core/kernels.c src/core/fast_generic.c
+  src/core/fast_generic_float.c
+  ${WRC_HERTZ_TABLE_C}
   src/serial/serial.c)
 set(WRC_DEFINITIONS "")
 set(WRC_LINK m)
+
+# The AVX2 kernels: one file built for AVX2 + FMA, called only where the CPU has both.
+option(WRC_WITH_AVX2 "Build the AVX2/FMA FASTSIM kernels (x86-64)" ON)
+if(WRC_WITH_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
+  list(APPEND WRC_SOURCES src/core/fast_avx2.c src/core/fast_avx2_float.c)
+  set_source_files_properties(src/core/fast_avx2.c src/core/fast_avx2_float.c
+    PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  list(APPEND WRC_DEFINITIONS WRC_HAVE_AVX2_KERNEL)
+endif()
 
 if(NOT WRC_WITH_OPENMP STREQUAL "OFF")
   find_package(OpenMP COMPONENTS C)

@@ -37,6 +37,14 @@ typedef enum wrc_strategy {
     WRC_STRATEGY_CONTACTS = 2  /* the contacts of a batch among the threads, one each */
 } wrc_strategy;
 
+/* Which FASTSIM kernel the host backends run. */
+typedef enum wrc_kernel {
+    WRC_KERNEL_AUTO = 0,      /* the fastest this CPU supports */
+    WRC_KERNEL_REFERENCE = 1, /* the straightforward one: the ground truth of the tests */
+    WRC_KERNEL_GENERIC = 2,   /* rows in SIMD lanes, for the baseline instruction set */
+    WRC_KERNEL_AVX2 = 3       /* rows in SIMD lanes with AVX2 and FMA (x86-64) */
+} wrc_kernel;
+
 #define WRC_GRID_MAX 4096        /* most cells a side */
 #define WRC_THREADS_MAX 1024
 
@@ -52,6 +60,7 @@ typedef struct wrc_options {
     int threads;                 /* 0: the machine's cores (parallel backends) */
     const char *device;          /* backend-specific device selector (NULL: default) */
     wrc_strategy strategy;       /* WRC_STRATEGY_AUTO */
+    wrc_kernel kernel;           /* WRC_KERNEL_AUTO; per-cell output always runs REFERENCE */
 } wrc_options;
 
 /* Fills the defaults shown above. */
@@ -104,6 +113,8 @@ WRC_API wrc_status wrc_solve(wrc_solver *solver, const wrc_contact *contacts, si
 
 /* The detail of the last failure on this handle (status WRC_OK after a success). */
 WRC_API const wrc_error *wrc_solver_last_error(const wrc_solver *solver);
+/* The FASTSIM kernel in use: "reference", "generic" or "avx2". */
+WRC_API const char *wrc_solver_kernel(const wrc_solver *solver);
 /* The backend's name, and the device it runs on ("cpu" for the host backends). */
 WRC_API const char *wrc_solver_backend(const wrc_solver *solver);
 WRC_API const char *wrc_solver_device(const wrc_solver *solver);

@@ -4,12 +4,10 @@
 
 #include "internal.h"
 
-/* N > 0, E > 0, -1 < nu < 0.5, all finite. prefix names the struct in messages. */
-wrc_status wrc__check_material(double load, double young, double poisson, const char *prefix,
-                               wrc_error *err);
+/* N > 0, E > 0, -1 < nu < 0.5, all finite. */
+wrc_status wrc__check_material(double load, double young, double poisson, wrc_error *err);
 /* A, B > 0 from curvatures or radii; fails for NaN, non-positive radii or sums. */
-wrc_status wrc__curvatures(const wrc_geometry *g, const char *prefix, double *A, double *B,
-                           wrc_error *err);
+wrc_status wrc__curvatures(const wrc_geometry *g, double *A, double *B, wrc_error *err);
 wrc_status wrc__hertz_coefficients_cos(double cos_theta, wrc_hertz_mode mode, double *m,
                                        double *n, double *r, wrc_error *err);
 

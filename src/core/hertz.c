@@ -74,14 +74,14 @@ wrc_status wrc_hertz(const wrc_hertz_input *in, wrc_hertz_mode mode, wrc_hertz_r
     if (!in || !out)
         return wrc__fail(err, WRC_NULL_POINTER, in ? "result" : "input", NAN,
                          "wrc_hertz: the %s pointer is NULL", in ? "result" : "input");
-    wrc_status s = wrc__check_material(in->load, in->young, in->poisson, "", err);
+    wrc_status s = wrc__check_material(in->load, in->young, in->poisson, err);
     if (s != WRC_OK)
         return s;
     if (in->geometry.kind == WRC_GEOMETRY_SEMI_AXES)
         return wrc__fail(err, WRC_INVALID_ARGUMENT, "geometry.kind", (double)in->geometry.kind,
                          "geometry.kind: wrc_hertz needs curvatures or radii, not semi-axes");
     double A, B;
-    s = wrc__curvatures(&in->geometry, "geometry", &A, &B, err);
+    s = wrc__curvatures(&in->geometry, &A, &B, err);
     if (s != WRC_OK)
         return s;
     double cos_theta = fabs(B - A) / (A + B), m, n, r;

@@ -45,6 +45,20 @@ void wrc__hertz_table_cos(double cos_theta, double *m, double *n, double *r_appr
 void wrc__kalker_lookup(double a_over_b, double poisson, wrc_creep_coefficients *out);
 
 /* ---- the solver's configuration, as the backends see it -------------------------------- */
+/* Per-handle column tables of the fast kernels (fast_kernel.h). */
+typedef struct wrc_tables {
+    double *xr; /* x / a(y) of the traction points: (m0 - 2 (j + 1)) / m0 */
+    double *xc; /* x / a(y) of the cell centres: xr + 1 / m0 */
+    double *cb[2]; /* column factor of the bound: [elliptic] sqrt(1 - xr^2), [parabolic] 1 - xr^2 */
+} wrc_tables;
+
+struct wrc_config;
+struct wrc_prepared;
+struct wrc_row_sum;
+/* A fast kernel: rows first..end-1 of a chunk (row i is row i % n0 of prep[i / n0]),
+ * their sums written to rows[0 .. end - first). */
+typedef void (*wrc_rows_fn)(const struct wrc_config *cfg, const struct wrc_prepared *prep,
+                            size_t first, size_t end, struct wrc_row_sum *rows);
 typedef struct wrc_config {
     int grid_x, grid_y;
     wrc_bound bound;
@@ -54,6 +68,9 @@ typedef struct wrc_config {
     int threads;
     const char *device;
     wrc_strategy strategy;
+    wrc_kernel kernel;            /* as resolved: never AUTO */
+    const wrc_tables *tables;
+    wrc_rows_fn rows_double, rows_float; /* the fast kernels of `kernel` (NULL: reference) */
     /* Discrete normalisation of the pressure: the grid sum of shape(x, y) dx dy / (a b),
      * so that p_z = N shape / (a b S) integrates to N on the grid exactly. Depends only on
      * the grid and the bound. */
@@ -68,9 +85,41 @@ typedef struct wrc_prepared {
     double c11, c22, c23;
 } wrc_prepared;
 
-/* Hertz part + FASTSIM of one validated contact, as the serial backend does it. */
+/* One row of the restructured form: its force, moment and adhered area. */
+typedef struct wrc_row_sum {
+    double fx, fy, mz, adhered_area, area;
+} wrc_row_sum;
+
+/* Hertz part + reference FASTSIM of one validated contact. */
 void wrc__solve_one(const wrc_config *cfg, const wrc_contact *c, size_t k, wrc_result *out,
                     const wrc_cells *cells);
+
+/* Scratch for the fast kernels: a chunk of contacts' Hertz parts and row sums. Made at
+ * handle creation, so that solving allocates nothing. */
+typedef struct wrc_workspace {
+    size_t chunk; /* contacts per chunk */
+    wrc_prepared *prep;
+    wrc_row_sum *rows;
+} wrc_workspace;
+wrc_status wrc__workspace_init(const wrc_config *cfg, wrc_workspace *ws, wrc_error *err);
+void wrc__workspace_free(wrc_workspace *ws);
+/* Contacts [0, n): the fast kernel chunk by chunk, or the reference when the handle asks
+ * for it or cells are wanted. The serial backend, and each openmp thread's share. */
+void wrc__solve_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *contacts,
+                      size_t n, size_t k0, wrc_result *results, const wrc_cells *cells);
+/* Kernel choice (kernels.c): resolves AUTO, sets cfg->kernel and the fast kernels. */
+wrc_status wrc__choose_kernel(wrc_kernel asked, wrc_config *cfg, wrc_error *err);
+const char *wrc__kernel_name(wrc_kernel k);
+int wrc__cpu_has_avx2(void);
+wrc_tables *wrc__tables_create(int grid_x);
+void wrc__tables_free(wrc_tables *t);
+/* The fast kernels per instruction set. */
+void wrc__rows_generic(const wrc_config *, const wrc_prepared *, size_t, size_t, wrc_row_sum *);
+void wrc__rows_generic_float(const wrc_config *, const wrc_prepared *, size_t, size_t,
+                             wrc_row_sum *);
+void wrc__rows_avx2(const wrc_config *, const wrc_prepared *, size_t, size_t, wrc_row_sum *);
+void wrc__rows_avx2_float(const wrc_config *, const wrc_prepared *, size_t, size_t,
+                          wrc_row_sum *);
 
 /* Checks one contact so that wrc__prepare() cannot fail on it. index names it. */
 wrc_status wrc__validate_contact(const wrc_config *cfg, const wrc_contact *c, size_t index,
@@ -86,10 +135,7 @@ void wrc__fastsim_ref(const wrc_config *cfg, const wrc_prepared *p, wrc_result *
                       double *px, double *py, unsigned char *slip);
 void wrc__fastsim_ref_float(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out,
                             double *px, double *py, unsigned char *slip);
-/* One row r of the restructured form: its force, moment and adhered area. */
-typedef struct wrc_row_sum {
-    double fx, fy, mz, adhered_area, area;
-} wrc_row_sum;
+/* Row r of the restructured form, by the reference kernel. */
 void wrc__fastsim_row(const wrc_config *cfg, const wrc_prepared *p, int r, wrc_row_sum *s,
                       double *px, double *py, unsigned char *slip);
 void wrc__fastsim_row_float(const wrc_config *cfg, const wrc_prepared *p, int r,

@@ -14,6 +14,7 @@ struct wrc_solver {
     const wrc_backend_ops *ops;
     void *state;
     char device_option[256];
+    wrc_tables *tables;
     wrc_error error;
 };
 
@@ -117,6 +118,10 @@ static wrc_status check_options(const wrc_options *o, wrc_error *err)
         o->strategy != WRC_STRATEGY_CONTACTS)
         return wrc__fail(err, WRC_INVALID_ARGUMENT, "options.strategy", (double)o->strategy,
                          "options.strategy = %d is not a wrc_strategy", (int)o->strategy);
+    if (o->kernel != WRC_KERNEL_AUTO && o->kernel != WRC_KERNEL_REFERENCE &&
+        o->kernel != WRC_KERNEL_GENERIC && o->kernel != WRC_KERNEL_AVX2)
+        return wrc__fail(err, WRC_INVALID_ARGUMENT, "options.kernel", (double)o->kernel,
+                         "options.kernel = %d is not a wrc_kernel", (int)o->kernel);
     if (o->threads < 0 || o->threads > WRC_THREADS_MAX)
         return wrc__fail(err, WRC_INVALID_ARGUMENT, "options.threads", (double)o->threads,
                          "options.threads = %d: use 0 (all cores) to %d", o->threads,
@@ -156,8 +161,19 @@ wrc_status wrc_solver_create(const wrc_options *o, wrc_solver **out, wrc_error *
         h->cfg.device = h->device_option;
     }
     h->cfg.pressure_sum = wrc__pressure_sum(o->grid_x, o->grid_y, o->bound);
+    if ((s = wrc__choose_kernel(o->kernel, &h->cfg, err))) {
+        free(h);
+        return s;
+    }
+    h->tables = wrc__tables_create(o->grid_x);
+    if (!h->tables) {
+        free(h);
+        return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the kernel tables");
+    }
+    h->cfg.tables = h->tables;
     wrc__clear_error(&h->error);
     if (h->ops->create && (s = h->ops->create(&h->cfg, &h->state, err))) {
+        wrc__tables_free(h->tables);
         free(h);
         return s;
     }
@@ -171,6 +187,7 @@ void wrc_solver_destroy(wrc_solver *h)
         return;
     if (h->ops->destroy)
         h->ops->destroy(h->state);
+    wrc__tables_free(h->tables);
     free(h);
 }
 
@@ -204,6 +221,11 @@ const char *wrc_solver_backend(const wrc_solver *h)
     return h ? h->ops->name : NULL;
 }
 
+const char *wrc_solver_kernel(const wrc_solver *h)
+{
+    return h ? wrc__kernel_name(h->cfg.kernel) : NULL;
+}
+
 const char *wrc_solver_device(const wrc_solver *h)
 {
     if (!h)
@@ -225,5 +247,6 @@ void wrc_solver_options(const wrc_solver *h, wrc_options *o)
     o->form = h->cfg.form;
     o->threads = h->cfg.threads;
     o->strategy = h->cfg.strategy;
+    o->kernel = h->cfg.kernel;
     o->device = h->cfg.device;
 }

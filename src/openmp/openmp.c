@@ -1,24 +1,25 @@
 /* The OpenMP backend: the paper's row-parallel FASTSIM on threads (section 2.2), or the
  * contacts of a batch shared among threads.
  *
- * rows:     the paper's row processes. A chunk of contacts at a time (up to 256, and
- *           at most 16384 rows): their Hertz parts shared among the threads, then all
- *           their rows, in contiguous blocks (the paper asks mod(n0, n_p) = 0; other
- *           counts work, the largest block sets the pace), then each contact's row forces
- *           summed in row order. Three barriers per chunk, so a batch of small contacts
- *           does not pay a barrier per contact.
- * contacts: each contact whole on one thread, contiguous blocks of contacts per thread
- *           (static schedule: one boundary per thread can share a cache line of results).
+ * rows:     the paper's row processes. A chunk of contacts at a time (up to 256, and at
+ *           most 16384 rows): their Hertz parts shared among the threads, then all their
+ *           rows in one contiguous block per thread (the paper asks mod(n0, n_p) = 0;
+ *           other counts work, blocks then differ by a row and the largest sets the
+ *           pace), then each contact's row forces summed in row order. Three barriers per
+ *           chunk, so a batch of small contacts does not pay a barrier per contact.
+ * contacts: one contiguous block of contacts per thread, each block through the serial
+ *           path with the thread's own workspace (no shared writes but at block ends).
  * auto:     batches of at least n_p contacts go by contacts; fewer contacts go by rows if
- *           the grid has at least WRC_OMP_ROWS_MIN_CELLS cells and 2 n_p rows; anything
- *           smaller than WRC_OMP_INLINE_CELLS cells in all runs on the calling thread,
- *           since waking the team would cost more than the work.
- * Either way the results are the serial backend's bits: the same kernels, the row forces
- * summed in the same order, whatever the thread count.
+ *           the grid has at least WRC_OMP_ROWS_MIN_CELLS cells and 2 n_p rows; a call of
+ *           fewer than WRC_OMP_INLINE_CELLS cells in all runs on the calling thread, since
+ *           waking the team costs more than the work (bench amdahl shows where).
+ * Either way the results are the serial backend's bits: the same kernels, whose rows do
+ * not depend on their neighbours, and the row forces summed in the same order.
  *
  * The team: OpenMP keeps the threads of a parallel region alive between regions started
- * by the same thread, so a handle used from one thread reuses one team of n_p threads,
- * created on its first solve; handles used from other threads get teams of their own. */
+ * by the same thread. The handle starts its team of n_p threads when it is created, and
+ * a handle used from the thread that created it reuses that team; a handle used from
+ * another thread gets a team of its own on that thread's first solve. */
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -26,17 +27,13 @@
 
 #include "../core/internal.h"
 
-#define WRC_OMP_ROWS_MIN_CELLS 400   /* 20 x 20 */
-#define WRC_OMP_INLINE_CELLS 300     /* 3 contacts at 10 x 10: measured by bench amdahl */
-
-#define WRC_OMP_CHUNK_CONTACTS 256
-#define WRC_OMP_CHUNK_ROWS 16384
+#define WRC_OMP_ROWS_MIN_CELLS 400 /* 20 x 20 */
+#define WRC_OMP_INLINE_CELLS 300   /* 3 contacts at 10 x 10 */
 
 typedef struct omp_state {
     int threads;
-    size_t chunk;           /* contacts per chunk of the rows strategy */
-    wrc_row_sum *rows;      /* the chunk's row forces, contact after contact */
-    wrc_prepared *prepared; /* the chunk's Hertz parts */
+    wrc_workspace shared;      /* the rows strategy's chunk */
+    wrc_workspace *per_thread; /* the contacts strategy's, one per thread */
     char device[64];
 } omp_state;
 
@@ -45,6 +42,19 @@ static int omp_probe(char *reason, size_t size)
     (void)reason;
     (void)size;
     return 1;
+}
+
+static void omp_destroy(void *state)
+{
+    omp_state *s = state;
+    if (!s)
+        return;
+    wrc__workspace_free(&s->shared);
+    if (s->per_thread)
+        for (int t = 0; t < s->threads; t++)
+            wrc__workspace_free(&s->per_thread[t]);
+    free(s->per_thread);
+    free(s);
 }
 
 static wrc_status omp_create(const wrc_config *cfg, void **state, wrc_error *err)
@@ -56,33 +66,24 @@ static wrc_status omp_create(const wrc_config *cfg, void **state, wrc_error *err
     omp_state *s = calloc(1, sizeof *s);
     if (!s)
         return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the openmp state");
-    s->chunk = WRC_OMP_CHUNK_ROWS / (size_t)cfg->grid_y;
-    if (s->chunk < 1)
-        s->chunk = 1;
-    if (s->chunk > WRC_OMP_CHUNK_CONTACTS)
-        s->chunk = WRC_OMP_CHUNK_CONTACTS;
-    s->rows = malloc(s->chunk * (size_t)cfg->grid_y * sizeof *s->rows);
-    s->prepared = malloc(s->chunk * sizeof *s->prepared);
-    if (!s->rows || !s->prepared) {
-        free(s->rows);
-        free(s->prepared);
-        free(s);
-        return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the row buffers");
-    }
     s->threads = cfg->threads > 0 ? cfg->threads : omp_get_num_procs();
+    s->per_thread = calloc((size_t)s->threads, sizeof *s->per_thread);
+    wrc_status st = s->per_thread ? wrc__workspace_init(cfg, &s->shared, err)
+                                  : wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "out of memory");
+    for (int t = 0; t < s->threads && st == WRC_OK; t++)
+        st = wrc__workspace_init(cfg, &s->per_thread[t], err);
+    if (st) {
+        omp_destroy(s);
+        return st;
+    }
     snprintf(s->device, sizeof s->device, "cpu, %d threads", s->threads);
+    /* Start the team now, so that the first solve neither waits nor allocates for it. */
+    int started = 0;
+#pragma omp parallel num_threads(s->threads) reduction(+ : started)
+    started += 1;
+    (void)started;
     *state = s;
     return WRC_OK;
-}
-
-static void omp_destroy(void *state)
-{
-    omp_state *s = state;
-    if (!s)
-        return;
-    free(s->rows);
-    free(s->prepared);
-    free(s);
 }
 
 static const char *omp_device(void *state)
@@ -90,14 +91,14 @@ static const char *omp_device(void *state)
     return ((omp_state *)state)->device;
 }
 
-/* The strategy for this call. */
+/* The strategy for this call; AUTO here means "inline on the calling thread". */
 static wrc_strategy choose(const omp_state *s, const wrc_config *cfg, size_t n)
 {
     if (cfg->strategy != WRC_STRATEGY_AUTO)
         return cfg->strategy;
     double cells = (double)cfg->grid_x * (double)cfg->grid_y;
     if (s->threads == 1 || (double)n * cells < WRC_OMP_INLINE_CELLS)
-        return WRC_STRATEGY_AUTO; /* inline on the calling thread */
+        return WRC_STRATEGY_AUTO;
     if (n >= (size_t)s->threads || cfg->form == WRC_FASTSIM_ORIGINAL)
         return WRC_STRATEGY_CONTACTS;
     if (cells >= WRC_OMP_ROWS_MIN_CELLS && cfg->grid_y >= 2 * s->threads)
@@ -105,37 +106,55 @@ static wrc_strategy choose(const omp_state *s, const wrc_config *cfg, size_t n)
     return WRC_STRATEGY_CONTACTS;
 }
 
+/* Rows [first, end) of the chunk by the reference kernel, with their cells. */
+static void reference_rows(const wrc_config *cfg, const wrc_prepared *prep, size_t base,
+                           size_t first, size_t end, wrc_row_sum *rows, const wrc_cells *cells)
+{
+    const size_t n0 = (size_t)cfg->grid_y, m0 = (size_t)cfg->grid_x;
+    for (size_t i = first; i < end; i++) {
+        size_t k = i / n0, cell = wrc__cell_offset(cfg, base + k) + (i % n0) * m0;
+        double *px = cells && cells->px ? cells->px + cell : NULL;
+        double *py = cells && cells->py ? cells->py + cell : NULL;
+        unsigned char *slip = cells && cells->slip ? cells->slip + cell : NULL;
+        if (cfg->precision == WRC_PRECISION_FLOAT)
+            wrc__fastsim_row_float(cfg, &prep[k], (int)(i % n0), &rows[i], px, py, slip);
+        else
+            wrc__fastsim_row(cfg, &prep[k], (int)(i % n0), &rows[i], px, py, slip);
+    }
+}
+
 static void solve_rows(omp_state *s, const wrc_config *cfg, const wrc_contact *contacts,
                        size_t n, wrc_result *results, const wrc_cells *cells)
 {
-    double *px = cells ? cells->px : NULL, *py = cells ? cells->py : NULL;
-    unsigned char *slip = cells ? cells->slip : NULL;
-    const long long n0 = cfg->grid_y, m0 = cfg->grid_x;
+    wrc_workspace *ws = &s->shared;
+    wrc_rows_fn fast = cfg->precision == WRC_PRECISION_FLOAT ? cfg->rows_float : cfg->rows_double;
+    if (cells && (cells->px || cells->py || cells->slip))
+        fast = NULL;
+    const size_t n0 = (size_t)cfg->grid_y;
 #pragma omp parallel num_threads(s->threads)
-    for (size_t base = 0; base < n; base += s->chunk) {
-        const long long count = (long long)(n - base < s->chunk ? n - base : s->chunk);
+    {
+        const size_t t = (size_t)omp_get_thread_num(), nt = (size_t)omp_get_num_threads();
+        for (size_t base = 0; base < n; base += ws->chunk) {
+            const long long count = (long long)(n - base < ws->chunk ? n - base : ws->chunk);
 #pragma omp for schedule(static)
-        for (long long k = 0; k < count; k++)
-            wrc__prepare(cfg, &contacts[base + (size_t)k], &s->prepared[k]);
-        /* every row of the chunk, contact after contact: contiguous blocks per thread */
+            for (long long k = 0; k < count; k++)
+                wrc__prepare(cfg, &contacts[base + (size_t)k], &ws->prep[k]);
+            /* every row of the chunk, contact after contact: one block per thread */
+            size_t total = (size_t)count * n0;
+            size_t first = total * t / nt, end = total * (t + 1) / nt;
+            if (first < end) {
+                if (fast)
+                    fast(cfg, ws->prep, first, end, ws->rows + first);
+                else
+                    reference_rows(cfg, ws->prep, base, first, end, ws->rows, cells);
+            }
+#pragma omp barrier
+            /* the final summations, each in row order */
 #pragma omp for schedule(static)
-        for (long long i = 0; i < count * n0; i++) {
-            long long k = i / n0;
-            int r = (int)(i % n0);
-            size_t cell = wrc__cell_offset(cfg, base + (size_t)k) + (size_t)(r * m0);
-            if (cfg->precision == WRC_PRECISION_FLOAT)
-                wrc__fastsim_row_float(cfg, &s->prepared[k], r, &s->rows[i],
-                                       px ? px + cell : NULL, py ? py + cell : NULL,
-                                       slip ? slip + cell : NULL);
-            else
-                wrc__fastsim_row(cfg, &s->prepared[k], r, &s->rows[i], px ? px + cell : NULL,
-                                 py ? py + cell : NULL, slip ? slip + cell : NULL);
+            for (long long k = 0; k < count; k++)
+                wrc__finish_rows(cfg, &ws->prep[k], &ws->rows[(size_t)k * n0], (int)n0,
+                                 &results[base + (size_t)k]);
         }
-        /* the final summations, each in row order */
-#pragma omp for schedule(static)
-        for (long long k = 0; k < count; k++)
-            wrc__finish_rows(cfg, &s->prepared[k], &s->rows[k * n0], (int)n0,
-                             &results[base + (size_t)k]);
     }
 }
 
@@ -148,13 +167,16 @@ static wrc_status omp_solve(void *state, const wrc_config *cfg, const wrc_contac
     if (how == WRC_STRATEGY_ROWS) {
         solve_rows(s, cfg, contacts, n, results, cells);
     } else if (how == WRC_STRATEGY_CONTACTS) {
-        long long count = (long long)n;
-#pragma omp parallel for schedule(static) num_threads(s->threads)
-        for (long long k = 0; k < count; k++)
-            wrc__solve_one(cfg, &contacts[k], (size_t)k, &results[k], cells);
+#pragma omp parallel num_threads(s->threads)
+        {
+            const size_t t = (size_t)omp_get_thread_num(), nt = (size_t)omp_get_num_threads();
+            size_t k0 = n * t / nt, k1 = n * (t + 1) / nt;
+            if (k0 < k1)
+                wrc__solve_batch(cfg, &s->per_thread[t], contacts + k0, k1 - k0, k0,
+                                 results + k0, cells);
+        }
     } else {
-        for (size_t k = 0; k < n; k++)
-            wrc__solve_one(cfg, &contacts[k], k, &results[k], cells);
+        wrc__solve_batch(cfg, &s->per_thread[0], contacts, n, 0, results, cells);
     }
     return WRC_OK;
 }

@@ -1,4 +1,7 @@
 /* The serial backend: the reference. Each contact in turn: Hertz part, FASTSIM, sum. */
+#include <math.h>
+#include <stdlib.h>
+
 #include "../core/internal.h"
 
 void wrc__solve_one(const wrc_config *cfg, const wrc_contact *c, size_t k, wrc_result *out,
@@ -16,14 +19,34 @@ void wrc__solve_one(const wrc_config *cfg, const wrc_contact *c, size_t k, wrc_r
         wrc__fastsim_ref(cfg, &p, out, px, py, slip);
 }
 
+static wrc_status serial_create(const wrc_config *cfg, void **state, wrc_error *err)
+{
+    wrc_workspace *ws = calloc(1, sizeof *ws);
+    if (!ws)
+        return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the workspace");
+    wrc_status s = wrc__workspace_init(cfg, ws, err);
+    if (s) {
+        free(ws);
+        return s;
+    }
+    *state = ws;
+    return WRC_OK;
+}
+
+static void serial_destroy(void *state)
+{
+    if (!state)
+        return;
+    wrc__workspace_free(state);
+    free(state);
+}
+
 static wrc_status serial_solve(void *state, const wrc_config *cfg, const wrc_contact *contacts,
                                size_t n, wrc_result *results, const wrc_cells *cells,
                                wrc_error *err)
 {
-    (void)state;
     (void)err;
-    for (size_t k = 0; k < n; k++)
-        wrc__solve_one(cfg, &contacts[k], k, &results[k], cells);
+    wrc__solve_batch(cfg, state, contacts, n, 0, results, cells);
     return WRC_OK;
 }
 
@@ -31,8 +54,8 @@ const wrc_backend_ops wrc__serial_backend = {
     .name = "serial",
     .description = "reference: one contact after another on the calling thread",
     .probe = NULL,
-    .create = NULL,
-    .destroy = NULL,
+    .create = serial_create,
+    .destroy = serial_destroy,
     .solve = serial_solve,
     .device = NULL,
 };

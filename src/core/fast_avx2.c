@@ -1,0 +1,13 @@
+/* The fast kernel, double, for AVX2 with FMA: compiled with -mavx2 -mfma and called only
+ * where the CPU reports both (src/core/kernels.c). */
+#include <math.h>
+
+#include "internal.h"
+
+#define WRC_SIMD_AVX2
+#define REAL double
+#define SQRT sqrt
+#define UNROLL 2
+#define NAME wrc__rows_avx2
+#include "simd.h"
+#include "fast_kernel.h"
