@@ -47,8 +47,8 @@ set(WRC_HERTZ_TABLE_C ${PROJECT_BINARY_DIR}/generated/hertz_table.c)
 add_custom_command(
   OUTPUT ${WRC_HERTZ_TABLE_C}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/generated
-  # theta from 5 deg in steps of 0.25 deg; the build fails if the error exceeds 1e-3
-  COMMAND wrc_gen_hertz_table ${WRC_HERTZ_TABLE_C} 5.0 0.25 1e-3
+  # theta from 5 to 90 deg in 340 steps of sin(theta/2); the build fails above 1e-3 error
+  COMMAND wrc_gen_hertz_table ${WRC_HERTZ_TABLE_C} 5.0 340 1e-3
   DEPENDS wrc_gen_hertz_table
   COMMENT "Generating the Hertz coefficient table from the exact solution")
 

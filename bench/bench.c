@@ -108,12 +108,14 @@ void bench_json_close(FILE *f)
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: bench [steps|amdahl] [--quick] [--seconds S] [--backend NAME] [--threads N]\n"
+    fprintf(f, "usage: bench [steps|amdahl|kernels] [--quick] [--seconds S] [--backend NAME] [--threads N]\n"
                "             [--json FILE]\n\n"
                "steps: time per simulation step (one wrc_solve call) for every available\n"
                "       backend, small steps and large batches, grids 10x10 to 50x50.\n"
                "amdahl: speed-up of openmp over serial per strategy and thread count, beside\n"
                "       equation (21) from the measured Hertz and FASTSIM shares.\n"
+               "kernels: each FASTSIM kernel in ns per contact and per cell, against the\n"
+               "       floor of this machine's division, sqrt and multiply-add throughput.\n"
                "Timings are wall-clock, per call; --quick is a short smoke run.\n");
 }
 
@@ -146,6 +148,8 @@ int main(int argc, char **argv)
     }
     if (strcmp(mode, "steps") == 0)
         return bench_steps(&a);
+    if (strcmp(mode, "kernels") == 0)
+        return bench_kernels(&a);
 #ifdef WRC_HAVE_OPENMP
     if (strcmp(mode, "amdahl") == 0)
         return bench_amdahl(&a);

@@ -37,5 +37,6 @@ const char *bench_compiler(void);
 
 int bench_steps(const bench_args *a);
 int bench_amdahl(const bench_args *a);
+int bench_kernels(const bench_args *a);
 
 #endif

@@ -93,19 +93,29 @@ wrc_status wrc_measure_shares(const wrc_options *o, const wrc_contact *contacts,
         return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "wrc_measure_shares: out of memory");
     }
     double *th = t, *tf = t + repeats, *ts = t + 2 * repeats;
+    /* the phases as the serial backend runs them: its Kalker cache, its FASTSIM kernel */
+    wrc_kalker_cache cache = {0};
+    wrc_tables *tables = wrc__tables_create(cfg.grid_x, cfg.grid_y);
+    wrc__choose_kernel(so.kernel, &cfg, NULL);
+    cfg.tables = tables;
+    wrc_rows_fn fast = cfg.precision == WRC_PRECISION_FLOAT ? cfg.rows_float : cfg.rows_double;
     for (int rep = 0; rep < repeats; rep++) {
         double t0 = now();
         for (size_t k = 0; k < n; k++)
-            wrc__prepare(&cfg, &contacts[k], &p[k]);
+            wrc__prepare(&cfg, &contacts[k], &p[k], &cache);
         double t1 = now();
-        for (size_t k = 0; k < n; k++)
-            for (int r = 0; r < cfg.grid_y; r++) {
-                wrc_row_sum *row = &rows[k * (size_t)cfg.grid_y + (size_t)r];
-                if (cfg.precision == WRC_PRECISION_FLOAT)
-                    wrc__fastsim_row_float(&cfg, &p[k], r, row, NULL, NULL, NULL);
-                else
-                    wrc__fastsim_row(&cfg, &p[k], r, row, NULL, NULL, NULL);
-            }
+        if (fast && tables) {
+            fast(&cfg, p, 0, n * (size_t)cfg.grid_y, rows);
+        } else {
+            for (size_t k = 0; k < n; k++)
+                for (int r = 0; r < cfg.grid_y; r++) {
+                    wrc_row_sum *row = &rows[k * (size_t)cfg.grid_y + (size_t)r];
+                    if (cfg.precision == WRC_PRECISION_FLOAT)
+                        wrc__fastsim_row_float(&cfg, &p[k], r, row, NULL, NULL, NULL);
+                    else
+                        wrc__fastsim_row(&cfg, &p[k], r, row, NULL, NULL, NULL);
+                }
+        }
         double t2 = now();
         for (size_t k = 0; k < n; k++)
             wrc__finish_rows(&cfg, &p[k], &rows[k * (size_t)cfg.grid_y], cfg.grid_y, &res[k]);
@@ -126,5 +136,6 @@ wrc_status wrc_measure_shares(const wrc_options *o, const wrc_contact *contacts,
     free(rows);
     free(res);
     free(t);
+    wrc__tables_free(tables);
     return WRC_OK;
 }

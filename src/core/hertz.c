@@ -6,7 +6,9 @@
 
 void wrc__hertz_table_cos(double cos_theta, double *m, double *n, double *r_approach)
 {
-    double u = (acos(cos_theta) - wrc__hertz_table_start_rad) / wrc__hertz_table_step_rad;
+    /* the table's abscissa s = sin(theta / 2), from cos(theta) without acos */
+    double u = (sqrt(0.5 * (1.0 - cos_theta)) - wrc__hertz_table_start) *
+               wrc__hertz_table_inverse_step;
     int i = (int)u;
     if (i < 0)
         i = 0;
@@ -19,10 +21,10 @@ void wrc__hertz_table_cos(double cos_theta, double *m, double *n, double *r_appr
     *r_approach = lo[2] + w * (hi[2] - lo[2]);
 }
 
-/* The table covers theta >= start, i.e. cos(theta) <= cos(start). */
+/* The table covers theta >= theta_min, i.e. cos(theta) <= 1 - 2 sin^2(theta_min / 2). */
 static double table_cos_limit(void)
 {
-    return cos(wrc__hertz_table_start_rad);
+    return 1.0 - 2.0 * wrc__hertz_table_start * wrc__hertz_table_start;
 }
 
 wrc_status wrc__hertz_coefficients_cos(double cos_theta, wrc_hertz_mode mode, double *m,

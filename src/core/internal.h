@@ -30,9 +30,9 @@ void wrc__hertz_exact_cos(double cos_theta, double *m, double *n, double *r_appr
 double wrc__hertz_cos_theta_of_ratio(double kp);
 
 /* ---- generated Hertz table (tools/gen_hertz_table.c) ---------------------------------- */
-extern const double wrc__hertz_table[][3]; /* m, n, r at theta = start + i * step */
+extern const double wrc__hertz_table[][3]; /* m, n, r at sin(theta/2) = start + i * step */
 extern const int wrc__hertz_table_count;
-extern const double wrc__hertz_table_start_rad, wrc__hertz_table_step_rad;
+extern const double wrc__hertz_table_start, wrc__hertz_table_inverse_step;
 extern const double wrc__hertz_table_measured_error; /* max relative error, measured */
 /* cos(theta) at which the exact ellipse has minor/major = WRC_KALKER_MIN_RATIO. */
 extern const double wrc__cos_theta_kalker_limit;
@@ -43,6 +43,14 @@ void wrc__hertz_table_cos(double cos_theta, double *m, double *n, double *r_appr
 /* ---- Kalker ----------------------------------------------------------------------------- */
 /* Interpolation without range checks; a_over_b is clamped to the table. */
 void wrc__kalker_lookup(double a_over_b, double poisson, wrc_creep_coefficients *out);
+/* The same, keeping the table's rows at the last nu: the same bits, fewer divisions. */
+typedef struct wrc_kalker_cache {
+    int valid;
+    double poisson;
+    double rows[2][10][3];
+} wrc_kalker_cache;
+void wrc__kalker_cached(wrc_kalker_cache *cache, double a_over_b, double poisson,
+                        wrc_creep_coefficients *out);
 
 /* ---- the solver's configuration, as the backends see it -------------------------------- */
 /* Per-handle column tables of the fast kernels (fast_kernel.h). */
@@ -50,6 +58,9 @@ typedef struct wrc_tables {
     double *xr; /* x / a(y) of the traction points: (m0 - 2 (j + 1)) / m0 */
     double *xc; /* x / a(y) of the cell centres: xr + 1 / m0 */
     double *cb[2]; /* column factor of the bound: [elliptic] sqrt(1 - xr^2), [parabolic] 1 - xr^2 */
+    double *yb;    /* y / b of the rows: (2 r + 1 - n0) / n0 */
+    double *rs;    /* 1 - yb^2 = (a(y) / a)^2 */
+    double *sq;    /* sqrt(1 - yb^2) = a(y) / a */
 } wrc_tables;
 
 struct wrc_config;
@@ -100,6 +111,7 @@ typedef struct wrc_workspace {
     size_t chunk; /* contacts per chunk */
     wrc_prepared *prep;
     wrc_row_sum *rows;
+    wrc_kalker_cache kalker;
 } wrc_workspace;
 wrc_status wrc__workspace_init(const wrc_config *cfg, wrc_workspace *ws, wrc_error *err);
 void wrc__workspace_free(wrc_workspace *ws);
@@ -111,7 +123,7 @@ void wrc__solve_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_contac
 wrc_status wrc__choose_kernel(wrc_kernel asked, wrc_config *cfg, wrc_error *err);
 const char *wrc__kernel_name(wrc_kernel k);
 int wrc__cpu_has_avx2(void);
-wrc_tables *wrc__tables_create(int grid_x);
+wrc_tables *wrc__tables_create(int grid_x, int grid_y);
 void wrc__tables_free(wrc_tables *t);
 /* The fast kernels per instruction set. */
 void wrc__rows_generic(const wrc_config *, const wrc_prepared *, size_t, size_t, wrc_row_sum *);
@@ -124,8 +136,10 @@ void wrc__rows_avx2_float(const wrc_config *, const wrc_prepared *, size_t, size
 /* Checks one contact so that wrc__prepare() cannot fail on it. index names it. */
 wrc_status wrc__validate_contact(const wrc_config *cfg, const wrc_contact *c, size_t index,
                                  wrc_error *err);
-/* Hertz + Kalker + flexibilities for a validated contact. */
-void wrc__prepare(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p);
+/* Hertz + Kalker + flexibilities for a validated contact. cache may be NULL; a cache is
+ * used by one thread at a time. */
+void wrc__prepare(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
+                  wrc_kalker_cache *cache);
 /* The grid sum S of wrc_config.pressure_sum. */
 double wrc__pressure_sum(int grid_x, int grid_y, wrc_bound bound);
 

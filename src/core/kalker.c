@@ -1,49 +1,76 @@
-/* Kalker's creep coefficients: linear in g between table rows, a parabola in nu fitted to
- * 1/C through nu = 0, 0.25, 0.5 (the rule of the CONTACT code's linrol). */
+/* Kalker's creep coefficients. The rule: at each table row, a parabola in nu through
+ * nu = 0, 0.25, 0.5 fitted to 1/C (as the CONTACT code's linrol); between rows, linear in
+ * g (g = a/b for a <= b, g = b/a for a > b). The rows at one nu can be kept (a
+ * wrc_kalker_cache), since a batch mostly shares its material. */
 #include <math.h>
 
 #include "internal.h"
 #include "kalker_table.h"
 
-/* The nine table values at g (rows every 0.1 from 0.1) of one branch, linear in g.
- * The a > b branch ends in the a = b row of the other. */
-static void row_at(double g, int a_gt_b, double out[9])
+/* The branch, row and weight of a/b: between rows i and i + 1 with weight w. */
+static void locate(double a_over_b, int *branch, int *i, double *w)
 {
+    double g = a_over_b <= 1.0 ? a_over_b : 1.0 / a_over_b;
     double u = g * 10.0 - 1.0;
-    int i = (int)floor(u);
-    if (i < 0)
-        i = 0;
-    if (i > 8)
-        i = 8;
-    double w = u - i;
-    if (w < 0.0)
-        w = 0.0;
-    if (w > 1.0)
-        w = 1.0;
-    const double *lo = a_gt_b ? kalker_a_gt_b[i] : kalker_a_le_b[i];
-    const double *hi = a_gt_b ? (i == 8 ? kalker_a_le_b[9] : kalker_a_gt_b[i + 1])
-                              : kalker_a_le_b[i + 1];
-    for (int k = 0; k < 9; k++)
-        out[k] = w == 0.0 ? lo[k] : lo[k] + w * (hi[k] - lo[k]);
+    int k = (int)floor(u);
+    k = k < 0 ? 0 : k > 8 ? 8 : k;
+    double wk = u - k;
+    *branch = a_over_b > 1.0;
+    *i = k;
+    *w = wk < 0.0 ? 0.0 : wk > 1.0 ? 1.0 : wk;
 }
 
-static double in_nu(const double c[3], double nu)
+/* The three coefficients of row i of a branch at nu. */
+static void row_at_nu(int branch, int i, const double weights[3], double out[3])
 {
-    double inv = 8.0 * (nu - 0.25) * (nu - 0.5) / c[0] - 16.0 * (nu - 0.5) * nu / c[1] +
-                 8.0 * nu * (nu - 0.25) / c[2];
-    return 1.0 / inv;
+    const double *inv = kalker_inverse[branch][i];
+    for (int c = 0; c < 3; c++)
+        out[c] = 1.0 / (weights[0] * inv[3 * c] + weights[1] * inv[3 * c + 1] +
+                        weights[2] * inv[3 * c + 2]);
+}
+
+/* The parabola's weights: 1/C(nu) = sum w_k / C(nu_k). */
+static void nu_weights(double nu, double w[3])
+{
+    w[0] = 8.0 * (nu - 0.25) * (nu - 0.5);
+    w[1] = -16.0 * (nu - 0.5) * nu;
+    w[2] = 8.0 * nu * (nu - 0.25);
+}
+
+static void lerp(const double lo[3], const double hi[3], double w, wrc_creep_coefficients *out)
+{
+    out->c11 = w == 0.0 ? lo[0] : lo[0] + w * (hi[0] - lo[0]);
+    out->c22 = w == 0.0 ? lo[1] : lo[1] + w * (hi[1] - lo[1]);
+    out->c23 = w == 0.0 ? lo[2] : lo[2] + w * (hi[2] - lo[2]);
 }
 
 void wrc__kalker_lookup(double a_over_b, double poisson, wrc_creep_coefficients *out)
 {
-    double row[9];
-    if (a_over_b <= 1.0)
-        row_at(a_over_b, 0, row);
-    else
-        row_at(1.0 / a_over_b, 1, row);
-    out->c11 = in_nu(row + 0, poisson);
-    out->c22 = in_nu(row + 3, poisson);
-    out->c23 = in_nu(row + 6, poisson);
+    int branch, i;
+    double w, wn[3], lo[3], hi[3];
+    locate(a_over_b, &branch, &i, &w);
+    nu_weights(poisson, wn);
+    row_at_nu(branch, i, wn, lo);
+    row_at_nu(branch, i + 1, wn, hi);
+    lerp(lo, hi, w, out);
+}
+
+void wrc__kalker_cached(wrc_kalker_cache *cache, double a_over_b, double poisson,
+                        wrc_creep_coefficients *out)
+{
+    if (!cache->valid || cache->poisson != poisson) {
+        double wn[3];
+        nu_weights(poisson, wn);
+        for (int b = 0; b < 2; b++)
+            for (int i = 0; i < 10; i++)
+                row_at_nu(b, i, wn, cache->rows[b][i]);
+        cache->poisson = poisson;
+        cache->valid = 1;
+    }
+    int branch, i;
+    double w;
+    locate(a_over_b, &branch, &i, &w);
+    lerp(cache->rows[branch][i], cache->rows[branch][i + 1], w, out);
 }
 
 wrc_status wrc_kalker_coefficients(double a_over_b, double poisson, wrc_creep_coefficients *out,

@@ -38,10 +38,10 @@ const char *wrc__kernel_name(wrc_kernel k)
     return k == WRC_KERNEL_AVX2 ? "avx2" : k == WRC_KERNEL_GENERIC ? "generic" : "reference";
 }
 
-wrc_tables *wrc__tables_create(int m0)
+wrc_tables *wrc__tables_create(int m0, int n0)
 {
     wrc_tables *t = calloc(1, sizeof *t);
-    double *mem = malloc(4 * (size_t)m0 * sizeof *mem);
+    double *mem = malloc((4 * (size_t)m0 + 3 * (size_t)n0) * sizeof *mem);
     if (!t || !mem) {
         free(t);
         free(mem);
@@ -57,6 +57,15 @@ wrc_tables *wrc__tables_create(int m0)
         t->xc[j] = xr + 1.0 / m0;
         t->cb[WRC_BOUND_PARABOLIC][j] = 1.0 - xr * xr;
         t->cb[WRC_BOUND_ELLIPTIC][j] = sqrt(1.0 - xr * xr);
+    }
+    t->yb = mem + 4 * m0;
+    t->rs = t->yb + n0;
+    t->sq = t->rs + n0;
+    for (int r = 0; r < n0; r++) {
+        double yb = (double)(2 * r + 1 - n0) / n0;
+        t->yb[r] = yb;
+        t->rs[r] = 1.0 - yb * yb;
+        t->sq[r] = sqrt(1.0 - yb * yb);
     }
     return t;
 }
@@ -76,6 +85,7 @@ wrc_status wrc__workspace_init(const wrc_config *cfg, wrc_workspace *ws, wrc_err
 {
     size_t chunk = WRC_CHUNK_ROWS / (size_t)cfg->grid_y;
     ws->chunk = chunk < 1 ? 1 : chunk > WRC_CHUNK_CONTACTS ? WRC_CHUNK_CONTACTS : chunk;
+    ws->kalker.valid = 0;
     ws->prep = malloc(ws->chunk * sizeof *ws->prep);
     ws->rows = malloc(ws->chunk * (size_t)cfg->grid_y * sizeof *ws->rows);
     if (!ws->prep || !ws->rows) {
@@ -107,7 +117,7 @@ void wrc__solve_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_contac
     for (size_t base = 0; base < n; base += ws->chunk) {
         size_t count = n - base < ws->chunk ? n - base : ws->chunk;
         for (size_t k = 0; k < count; k++)
-            wrc__prepare(cfg, &contacts[base + k], &ws->prep[k]);
+            wrc__prepare(cfg, &contacts[base + k], &ws->prep[k], &ws->kalker);
         rows(cfg, ws->prep, 0, count * n0, ws->rows);
         for (size_t k = 0; k < count; k++)
             wrc__finish_rows(cfg, &ws->prep[k], &ws->rows[k * n0], (int)n0, &results[base + k]);

@@ -165,7 +165,7 @@ wrc_status wrc_solver_create(const wrc_options *o, wrc_solver **out, wrc_error *
         free(h);
         return s;
     }
-    h->tables = wrc__tables_create(o->grid_x);
+    h->tables = wrc__tables_create(o->grid_x, o->grid_y);
     if (!h->tables) {
         free(h);
         return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the kernel tables");

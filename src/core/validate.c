@@ -201,7 +201,8 @@ double wrc__pressure_sum(int grid_x, int grid_y, wrc_bound bound)
     return sum;
 }
 
-void wrc__prepare(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p)
+void wrc__prepare(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
+                  wrc_kalker_cache *cache)
 {
     double a, b;
     if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
@@ -222,7 +223,10 @@ void wrc__prepare(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p)
     }
     double G = c->shear > 0.0 ? c->shear : c->young / (2.0 * (1.0 + c->poisson));
     wrc_creep_coefficients k;
-    wrc__kalker_lookup(a / b, c->poisson, &k);
+    if (cache)
+        wrc__kalker_cached(cache, a / b, c->poisson, &k);
+    else
+        wrc__kalker_lookup(a / b, c->poisson, &k);
     /* Flexibilities, eq. (16)-(18), folded into the slips: c / L. */
     double inv_a = 1.0 / a;
     p->a = a;

@@ -138,7 +138,8 @@ static void solve_rows(omp_state *s, const wrc_config *cfg, const wrc_contact *c
             const long long count = (long long)(n - base < ws->chunk ? n - base : ws->chunk);
 #pragma omp for schedule(static)
             for (long long k = 0; k < count; k++)
-                wrc__prepare(cfg, &contacts[base + (size_t)k], &ws->prep[k]);
+                wrc__prepare(cfg, &contacts[base + (size_t)k], &ws->prep[k],
+                             &s->per_thread[t].kalker);
             /* every row of the chunk, contact after contact: one block per thread */
             size_t total = (size_t)count * n0;
             size_t first = total * t / nt, end = total * (t + 1) / nt;

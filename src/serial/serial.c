@@ -8,7 +8,7 @@ void wrc__solve_one(const wrc_config *cfg, const wrc_contact *c, size_t k, wrc_r
                     const wrc_cells *cells)
 {
     wrc_prepared p;
-    wrc__prepare(cfg, c, &p);
+    wrc__prepare(cfg, c, &p, NULL);
     size_t o = wrc__cell_offset(cfg, k);
     double *px = cells && cells->px ? cells->px + o : NULL;
     double *py = cells && cells->py ? cells->py + o : NULL;

@@ -1,0 +1,267 @@
+/* bench kernels: each FASTSIM kernel against the machine's own limit for this work.
+ *
+ * The floor: the divisions, square roots and multiply-adds a contact needs, at the
+ * throughput this machine sustains for each (measured here, in this run, with independent
+ * operations in flight: the vector width of the widest instruction set the CPU has).
+ * FASTSIM needs per cell about 9 add/multiply-class operations and, where the cell slips,
+ * one square root and one division; per row one square root; the Hertz part needs one
+ * cbrt, one acos and about 20 scalar divisions. Divisions and square roots share the
+ * divider; multiply-adds run on the other pipes, so the floor is the larger of the two
+ * sums, not their total. Slipping cells are counted on the same contacts, by the reference
+ * kernel's per-cell output. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bench.h"
+#include "internal.h"
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define HAVE_X86 1
+#endif
+
+static volatile double sink;
+
+/* Seconds per element of each operation, as vectors of the widest ISA here. */
+typedef struct unit_costs {
+    double div, sqrt, fma, scalar_div, cbrt, acos;
+} unit_costs;
+
+enum { OPS = 1 << 20 };
+
+#ifdef HAVE_X86
+__attribute__((target("avx2,fma"))) static void avx2_costs(int single, unit_costs *c)
+{
+    double t0, t1;
+    if (!single) {
+        __m256d a[8], d = _mm256_set1_pd(1.0000001), z = _mm256_set1_pd(1e-9);
+        for (int i = 0; i < 8; i++)
+            a[i] = _mm256_set1_pd(1.0 + i);
+        t0 = bench_now();
+        for (int k = 0; k < OPS / 32; k++)
+            for (int i = 0; i < 8; i++)
+                a[i] = _mm256_div_pd(a[i], d);
+        t1 = bench_now();
+        c->div = (t1 - t0) / (OPS / 32 * 32);
+        t0 = bench_now();
+        for (int k = 0; k < OPS / 32; k++)
+            for (int i = 0; i < 8; i++)
+                a[i] = _mm256_sqrt_pd(_mm256_add_pd(a[i], z)); /* the add hides under the sqrt */
+        t1 = bench_now();
+        c->sqrt = (t1 - t0) / (OPS / 32 * 32);
+        __m256d f[10];
+        for (int i = 0; i < 10; i++)
+            f[i] = _mm256_set1_pd(0.5 + i);
+        t0 = bench_now();
+        for (int k = 0; k < OPS / 40; k++)
+            for (int i = 0; i < 10; i++)
+                f[i] = _mm256_fmadd_pd(f[i], d, z);
+        t1 = bench_now();
+        c->fma = (t1 - t0) / (OPS / 40 * 40);
+        double s = 0;
+        for (int i = 0; i < 8; i++)
+            s += a[i][0] + f[i][0];
+        sink = s;
+    } else {
+        __m256 a[8], d = _mm256_set1_ps(1.0000001f), z = _mm256_set1_ps(1e-9f);
+        for (int i = 0; i < 8; i++)
+            a[i] = _mm256_set1_ps(1.0f + (float)i);
+        t0 = bench_now();
+        for (int k = 0; k < OPS / 64; k++)
+            for (int i = 0; i < 8; i++)
+                a[i] = _mm256_div_ps(a[i], d);
+        t1 = bench_now();
+        c->div = (t1 - t0) / (OPS / 64 * 64);
+        t0 = bench_now();
+        for (int k = 0; k < OPS / 64; k++)
+            for (int i = 0; i < 8; i++)
+                a[i] = _mm256_sqrt_ps(_mm256_add_ps(a[i], z));
+        t1 = bench_now();
+        c->sqrt = (t1 - t0) / (OPS / 64 * 64);
+        __m256 f[10];
+        for (int i = 0; i < 10; i++)
+            f[i] = _mm256_set1_ps(0.5f + (float)i);
+        t0 = bench_now();
+        for (int k = 0; k < OPS / 80; k++)
+            for (int i = 0; i < 10; i++)
+                f[i] = _mm256_fmadd_ps(f[i], d, z);
+        t1 = bench_now();
+        c->fma = (t1 - t0) / (OPS / 80 * 80);
+        double s = 0;
+        for (int i = 0; i < 8; i++)
+            s += a[i][0] + f[i][0];
+        sink = s;
+    }
+}
+#endif
+
+/* Plain C with independent chains: what the compiler makes of it at the baseline ISA. */
+static void generic_costs(int single, unit_costs *c)
+{
+    enum { C = 8 };
+    double a[C], d = 1.0000001, z = 1e-9;
+    for (int i = 0; i < C; i++)
+        a[i] = 1.0 + i;
+    double t0 = bench_now();
+    for (int k = 0; k < OPS / C; k++)
+        for (int i = 0; i < C; i++)
+            a[i] = single ? (double)((float)a[i] / (float)d) : a[i] / d;
+    double t1 = bench_now();
+    c->div = (t1 - t0) / OPS;
+    t0 = bench_now();
+    for (int k = 0; k < OPS / C; k++)
+        for (int i = 0; i < C; i++)
+            a[i] = sqrt(a[i] + z);
+    t1 = bench_now();
+    c->sqrt = (t1 - t0) / OPS;
+    t0 = bench_now();
+    for (int k = 0; k < OPS / C; k++)
+        for (int i = 0; i < C; i++)
+            a[i] = a[i] * d + z;
+    t1 = bench_now();
+    c->fma = (t1 - t0) / OPS;
+    sink = a[0] + a[C - 1];
+}
+
+static void scalar_costs(unit_costs *c)
+{
+    double s = 0, t0 = bench_now();
+    for (int k = 0; k < OPS / 8; k++)
+        s += 1.0 / (1.5 + k * 1e-9);
+    double t1 = bench_now();
+    c->scalar_div = (t1 - t0) / (OPS / 8);
+    t0 = bench_now();
+    for (int k = 0; k < OPS / 8; k++)
+        s += cbrt(1.5 + k * 1e-9);
+    t1 = bench_now();
+    c->cbrt = (t1 - t0) / (OPS / 8);
+    t0 = bench_now();
+    for (int k = 0; k < OPS / 8; k++)
+        s += acos(0.5 + k * 1e-9);
+    t1 = bench_now();
+    c->acos = (t1 - t0) / (OPS / 8);
+    sink = s;
+}
+
+static void measure_costs(int single, unit_costs *c)
+{
+#ifdef HAVE_X86
+    if (wrc__cpu_has_avx2()) {
+        avx2_costs(single, c);
+        scalar_costs(c);
+        return;
+    }
+#endif
+    generic_costs(single, c);
+    scalar_costs(c);
+}
+
+/* Slipping cells per contact of the stream, by the reference kernel. */
+static double slipping_cells(int grid, const wrc_contact *c, size_t n)
+{
+    wrc_options o;
+    wrc_options_init(&o);
+    o.backend = "serial";
+    o.grid_x = o.grid_y = grid;
+    wrc_solver *s;
+    unsigned char *slip = malloc(n * (size_t)grid * (size_t)grid);
+    wrc_result *r = malloc(n * sizeof *r);
+    if (!slip || !r || wrc_solver_create(&o, &s, NULL) != WRC_OK)
+        return 0;
+    wrc_cells cells = {NULL, NULL, slip};
+    wrc_solve(s, c, n, r, &cells);
+    size_t count = 0;
+    for (size_t i = 0; i < n * (size_t)grid * (size_t)grid; i++)
+        count += slip[i];
+    wrc_solver_destroy(s);
+    free(slip);
+    free(r);
+    return (double)count / (double)n;
+}
+
+static double floor_seconds(const unit_costs *u, int grid, double slips)
+{
+    double cells = (double)grid * grid;
+    double divider = slips * (u->div + u->sqrt) + grid * u->sqrt + 20 * u->scalar_div;
+    double pipes = 9.0 * cells * u->fma;
+    return fmax(divider, pipes) + u->cbrt + u->acos;
+}
+
+static double time_kernel(wrc_kernel kernel, wrc_precision prec, int grid, const wrc_contact *c,
+                          size_t n, wrc_result *r, double seconds, const char **name)
+{
+    wrc_options o;
+    wrc_options_init(&o);
+    o.backend = "serial";
+    o.kernel = kernel;
+    o.precision = prec;
+    o.grid_x = o.grid_y = grid;
+    wrc_solver *s;
+    if (wrc_solver_create(&o, &s, NULL) != WRC_OK)
+        return -1;
+    *name = wrc_solver_kernel(s);
+    bench_timing t;
+    bench_time_solve(s, c, n, r, seconds, 5, &t);
+    wrc_solver_destroy(s);
+    return t.median;
+}
+
+int bench_kernels(const bench_args *a)
+{
+    static const int grids_full[] = {10, 20, 50, 200}, grids_quick[] = {10};
+    const int *grids = a->quick ? grids_quick : grids_full;
+    size_t n_grids = a->quick ? 1 : 4;
+    enum { BATCH = 64 };
+    wrc_contact c[BATCH];
+    wrc_result r[BATCH];
+    bench_contacts(c, BATCH, 3);
+    unit_costs u[2];
+    measure_costs(0, &u[0]);
+    measure_costs(1, &u[1]);
+    printf("Machine limits measured now (%s vectors): per element\n",
+           wrc__cpu_has_avx2() ? "AVX2" : "baseline");
+    for (int p = 0; p < 2; p++)
+        printf("  %-6s div %.3f ns, sqrt %.3f ns, fma %.3f ns\n", p ? "float" : "double",
+               u[p].div * 1e9, u[p].sqrt * 1e9, u[p].fma * 1e9);
+    printf("  scalar: div %.2f ns, cbrt %.2f ns, acos %.2f ns\n\n", u[0].scalar_div * 1e9,
+           u[0].cbrt * 1e9, u[0].acos * 1e9);
+    FILE *json = a->json ? bench_json_open(a->json, "kernels") : NULL;
+    int first = 1;
+    printf("%-9s %-6s %7s %5s %8s %11s %9s %10s %8s\n", "kernel", "prec", "grid", "n",
+           "slip/ct", "ns/contact", "ns/cell", "floor ns", "x floor");
+    static const wrc_kernel kernels[] = {WRC_KERNEL_REFERENCE, WRC_KERNEL_GENERIC, WRC_KERNEL_AVX2};
+    for (size_t g = 0; g < n_grids; g++) {
+        int grid = grids[g];
+        double slips = slipping_cells(grid, c, BATCH);
+        static const size_t ns[] = {1, BATCH};
+        for (int p = 0; p < 2; p++)
+            for (size_t q = 0; q < 2; q++)
+                for (size_t k = 0; k < 3; k++) {
+                    if (kernels[k] == WRC_KERNEL_AVX2 && !wrc__cpu_has_avx2())
+                        continue;
+                    const char *name = "?";
+                    double sec = time_kernel(kernels[k], (wrc_precision)p, grid, c, ns[q], r,
+                                             a->seconds, &name);
+                    if (sec < 0)
+                        continue;
+                    double per = sec / (double)ns[q];
+                    double fl = floor_seconds(&u[p], grid, slips);
+                    printf("%-9s %-6s %3dx%-3d %5zu %8.1f %11.1f %9.3f %10.1f %8.2f\n", name,
+                           p ? "float" : "double", grid, grid, ns[q], slips, per * 1e9,
+                           per * 1e9 / (grid * grid), fl * 1e9, per / fl);
+                    if (json) {
+                        fprintf(json,
+                                "%s{\"kernel\": \"%s\", \"precision\": \"%s\", \"grid\": %d, "
+                                "\"contacts\": %zu, \"ns_per_contact\": %.2f, \"ns_per_cell\": "
+                                "%.4f, \"floor_ns\": %.2f}",
+                                first ? "" : ",\n", name, p ? "float" : "double", grid, ns[q],
+                                per * 1e9, per * 1e9 / (grid * grid), fl * 1e9);
+                        first = 0;
+                    }
+                }
+    }
+    bench_json_close(json);
+    return 0;
+}
