@@ -8,7 +8,7 @@ function(wrc_test name)
   target_compile_definitions(${name} PRIVATE WRC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endfunction()
 
-foreach(t test_hertz test_kalker test_creepage test_errors test_amdahl)
+foreach(t test_hertz test_kalker test_creepage test_errors test_amdahl test_kernels)
   wrc_test(${t})
   add_test(NAME ${t} COMMAND ${t})
   set_tests_properties(${t} PROPERTIES LABELS core)
@@ -31,6 +31,16 @@ foreach(variant "serial float" "openmp float" "openmp double rows" "openmp doubl
   set_tests_properties(conformance_${vname} PROPERTIES SKIP_RETURN_CODE 77
     LABELS "conformance;${vbackend}")
 endforeach()
+
+# Allocation counting by link-time wrapping (GNU ld); skipped under the sanitizers, which
+# replace malloc themselves.
+if(NOT WRC_SANITIZE)
+  wrc_test(test_noalloc)
+  target_link_options(test_noalloc PRIVATE
+    -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free)
+  add_test(NAME test_noalloc COMMAND test_noalloc)
+  set_tests_properties(test_noalloc PROPERTIES LABELS core)
+endif()
 
 find_package(Threads REQUIRED)
 wrc_test(test_openmp)

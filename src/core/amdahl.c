@@ -99,13 +99,14 @@ wrc_status wrc_measure_shares(const wrc_options *o, const wrc_contact *contacts,
     wrc__choose_kernel(so.kernel, &cfg, NULL);
     cfg.tables = tables;
     wrc_rows_fn fast = cfg.precision == WRC_PRECISION_FLOAT ? cfg.rows_float : cfg.rows_double;
+    double *scratch = malloc(wrc__scratch_doubles(n * (size_t)cfg.grid_y) * sizeof *scratch);
     for (int rep = 0; rep < repeats; rep++) {
         double t0 = now();
         for (size_t k = 0; k < n; k++)
             wrc__prepare(&cfg, &contacts[k], &p[k], &cache);
         double t1 = now();
-        if (fast && tables) {
-            fast(&cfg, p, 0, n * (size_t)cfg.grid_y, rows);
+        if (fast && tables && scratch) {
+            fast(&cfg, p, 0, n * (size_t)cfg.grid_y, rows, scratch);
         } else {
             for (size_t k = 0; k < n; k++)
                 for (int r = 0; r < cfg.grid_y; r++) {
@@ -137,5 +138,6 @@ wrc_status wrc_measure_shares(const wrc_options *o, const wrc_contact *contacts,
     free(res);
     free(t);
     wrc__tables_free(tables);
+    free(scratch);
     return WRC_OK;
 }

@@ -12,54 +12,36 @@
  * - the slip test compares squared magnitudes, so an adhering cell needs no sqrt, and
  *   when no lane of the group slips the sqrt and the division are skipped altogether;
  * - the spin moment is summed as a(y) sum(xr p_y) - y sum(p_x).
- * Each lane carries one row of some contact of the chunk; lanes share nothing, so a row's
- * result does not depend on which lanes or threads its neighbours got. */
+ * A first pass writes each row's constants into lane arrays (vectorised along the rows
+ * of a contact); the second walks the cells with one row per lane. Lanes share nothing,
+ * so a row's result does not depend on which lanes or threads its neighbours got. */
 
 #define WRC_CAT_(a, b) a##b
 #define WRC_CAT(a, b) WRC_CAT_(a, b)
 #define GROUP_FN WRC_CAT(NAME, _group)
 
-/* One group of U vectors (U VW rows), starting at row `base` of the chunk; `live` of them
- * are real, the others repeat the last and are not stored. */
+typedef struct {
+    REAL *dxcx, *dxcy, *dxcsay, *rb, *ay, *y, *dA;
+} WRC_CAT(NAME, _lanes);
+
+/* One group of U vectors of rows, from lane index l0; `live` are stored. */
 static inline __attribute__((always_inline)) void
-GROUP_FN(const wrc_config *cfg, const wrc_prepared *prep, size_t base, int live, int U,
+GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int live, int U,
          wrc_row_sum *out)
 {
     enum { MAXL = VW * UNROLL };
-    const int m0 = cfg->grid_x, n0 = cfg->grid_y;
+    const int m0 = cfg->grid_x;
     const wrc_tables *t = cfg->tables;
-    const int parabolic = cfg->bound == WRC_BOUND_PARABOLIC;
-    const double *cbt = t->cb[parabolic];
-    const REAL inv_m0 = (REAL)1 / (REAL)m0, two_inv_n0 = (REAL)2 / (REAL)n0;
-    REAL c_dxcx[MAXL], c_dxcy[MAXL], c_dxcsay[MAXL], c_rb[MAXL];
-    REAL ay_l[MAXL] = {0}, y_l[MAXL] = {0}, dA_l[MAXL] = {0};
-    size_t k = base / (size_t)n0;
-    int r = (int)(base % (size_t)n0);
-    for (int l = 0; l < U * VW; l++) {
-        const wrc_prepared *p = &prep[k];
-        REAL yb = (REAL)t->yb[r], sq = (REAL)t->sq[r];
-        REAL y = (REAL)p->b * yb, ay = (REAL)p->a * sq;
-        REAL dx = 2 * ay * inv_m0, dy = (REAL)p->b * two_inv_n0;
-        c_dxcx[l] = dx * ((REAL)p->cx - (REAL)p->cs * y);
-        c_dxcy[l] = dx * (REAL)p->cy;
-        c_dxcsay[l] = dx * (REAL)p->cs * ay;
-        c_rb[l] = (REAL)p->traction_scale * (parabolic ? (REAL)t->rs[r] : sq);
-        ay_l[l] = ay;
-        y_l[l] = y;
-        dA_l[l] = dx * dy;
-        if (l + 1 < live && ++r == n0) {
-            r = 0;
-            k++;
-        }
-    }
+    const double *cbt = t->cb[cfg->bound == WRC_BOUND_PARABOLIC];
     V dxcx[UNROLL], dxcy[UNROLL], dxcsay[UNROLL], rb[UNROLL];
     V px[UNROLL], py[UNROLL], sfx[UNROLL], sfy[UNROLL], sxp[UNROLL], nslip[UNROLL];
     const V zero = VSET1(0), one = VSET1(1);
     for (int u = 0; u < U; u++) {
-        dxcx[u] = VLOADU(c_dxcx + u * VW);
-        dxcy[u] = VLOADU(c_dxcy + u * VW);
-        dxcsay[u] = VLOADU(c_dxcsay + u * VW);
-        rb[u] = VLOADU(c_rb + u * VW);
+        size_t o = l0 + (size_t)(u * VW);
+        dxcx[u] = VLOADU(L->dxcx + o);
+        dxcy[u] = VLOADU(L->dxcy + o);
+        dxcsay[u] = VLOADU(L->dxcsay + o);
+        rb[u] = VLOADU(L->rb + o);
         px[u] = py[u] = sfx[u] = sfy[u] = sxp[u] = nslip[u] = zero;
     }
     for (int j = 0; j < m0; j++) {
@@ -77,9 +59,9 @@ GROUP_FN(const wrc_config *cfg, const wrc_prepared *prep, size_t base, int live,
         }
         if (VANY(any)) {
             for (int u = 0; u < U; u++) {
-                V kk = VBLEND(one, VDIV(bnd[u], VSQRT(m2[u])), slip[u]);
-                px[u] = VMUL(kk, hx[u]);
-                py[u] = VMUL(kk, hy[u]);
+                V k = VBLEND(one, VDIV(bnd[u], VSQRT(m2[u])), slip[u]);
+                px[u] = VMUL(k, hx[u]);
+                py[u] = VMUL(k, hy[u]);
                 nslip[u] = VADD(nslip[u], VAND(slip[u], one));
             }
         } else {
@@ -103,26 +85,58 @@ GROUP_FN(const wrc_config *cfg, const wrc_prepared *prep, size_t base, int live,
     }
     for (int l = 0; l < live; l++) {
         wrc_row_sum *s = &out[l];
-        REAL dA = dA_l[l];
+        REAL dA = L->dA[l0 + (size_t)l];
         s->fx = (double)(o_fx[l] * dA);
         s->fy = (double)(o_fy[l] * dA);
-        s->mz = (double)((ay_l[l] * o_xp[l] - y_l[l] * o_fx[l]) * dA);
+        s->mz = (double)((L->ay[l0 + (size_t)l] * o_xp[l] - L->y[l0 + (size_t)l] * o_fx[l]) * dA);
         s->adhered_area = (double)(((REAL)m0 - o_ns[l]) * dA);
         s->area = (double)((REAL)m0 * dA);
     }
 }
 
 void NAME(const wrc_config *cfg, const wrc_prepared *prep, size_t first, size_t end,
-          wrc_row_sum *rows)
+          wrc_row_sum *rows, void *scratch)
 {
-    size_t base = first;
-    /* full groups of UNROLL vectors, then the rest one vector at a time */
-    for (; end - base >= (size_t)(VW * UNROLL); base += VW * UNROLL)
-        GROUP_FN(cfg, prep, base, VW * UNROLL, UNROLL, rows + (base - first));
-    for (; base < end; base += VW) {
-        int live = end - base < VW ? (int)(end - base) : VW;
-        GROUP_FN(cfg, prep, base, live, 1, rows + (base - first));
+    const size_t n0 = (size_t)cfg->grid_y, len = end - first, stride = len + WRC_LANE_PAD;
+    const wrc_tables *t = cfg->tables;
+    const int parabolic = cfg->bound == WRC_BOUND_PARABOLIC;
+    const REAL two_inv_m0 = (REAL)2 / (REAL)cfg->grid_x, two_inv_n0 = (REAL)2 / (REAL)n0;
+    REAL *S = scratch;
+    WRC_CAT(NAME, _lanes) L = {S, S + stride, S + 2 * stride, S + 3 * stride, S + 4 * stride,
+                               S + 5 * stride, S + 6 * stride};
+    /* pass 1: the rows' constants, contact by contact, vectorised along the rows */
+    for (size_t i = first; i < end;) {
+        const wrc_prepared *p = &prep[i / n0];
+        const size_t r0 = i % n0, r1 = r0 + (end - i) < n0 ? r0 + (end - i) : n0;
+        const REAL a = (REAL)p->a, b = (REAL)p->b, cx = (REAL)p->cx, cy = (REAL)p->cy;
+        const REAL cs = (REAL)p->cs, scale = (REAL)p->traction_scale;
+        const size_t o = i - first - r0;
+        for (size_t r = r0; r < r1; r++) {
+            REAL yb = (REAL)t->yb[r], sq = (REAL)t->sq[r];
+            REAL y = b * yb, ay = a * sq, dx = ay * two_inv_m0;
+            L.dxcx[o + r] = dx * (cx - cs * y);
+            L.dxcy[o + r] = dx * cy;
+            L.dxcsay[o + r] = dx * cs * ay;
+            L.rb[o + r] = scale * (parabolic ? (REAL)t->rs[r] : sq);
+            L.ay[o + r] = ay;
+            L.y[o + r] = y;
+            L.dA[o + r] = dx * (b * two_inv_n0);
+        }
+        i += r1 - r0;
     }
+    /* the padding lanes of a last partial vector repeat the last row */
+    for (size_t l = len; l < len + VW; l++) {
+        L.dxcx[l] = L.dxcx[len - 1];
+        L.dxcy[l] = L.dxcy[len - 1];
+        L.dxcsay[l] = L.dxcsay[len - 1];
+        L.rb[l] = L.rb[len - 1];
+    }
+    /* pass 2: full groups of UNROLL vectors, then the rest one vector at a time */
+    size_t l = 0;
+    for (; len - l >= (size_t)(VW * UNROLL); l += VW * UNROLL)
+        GROUP_FN(cfg, &L, l, VW * UNROLL, UNROLL, rows + l);
+    for (; l < len; l += VW)
+        GROUP_FN(cfg, &L, l, len - l < VW ? (int)(len - l) : VW, 1, rows + l);
 }
 
 #undef GROUP_FN

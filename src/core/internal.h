@@ -67,9 +67,16 @@ struct wrc_config;
 struct wrc_prepared;
 struct wrc_row_sum;
 /* A fast kernel: rows first..end-1 of a chunk (row i is row i % n0 of prep[i / n0]),
- * their sums written to rows[0 .. end - first). */
+ * their sums written to rows[0 .. end - first). scratch holds WRC_LANE_ARRAYS arrays of
+ * end - first + WRC_LANE_PAD doubles (wrc__scratch_doubles()). */
 typedef void (*wrc_rows_fn)(const struct wrc_config *cfg, const struct wrc_prepared *prep,
-                            size_t first, size_t end, struct wrc_row_sum *rows);
+                            size_t first, size_t end, struct wrc_row_sum *rows, void *scratch);
+#define WRC_LANE_ARRAYS 7
+#define WRC_LANE_PAD 16
+static inline size_t wrc__scratch_doubles(size_t rows)
+{
+    return WRC_LANE_ARRAYS * (rows + WRC_LANE_PAD);
+}
 typedef struct wrc_config {
     int grid_x, grid_y;
     wrc_bound bound;
@@ -111,6 +118,7 @@ typedef struct wrc_workspace {
     size_t chunk; /* contacts per chunk */
     wrc_prepared *prep;
     wrc_row_sum *rows;
+    double *scratch; /* the fast kernels' lane arrays for a chunk's rows */
     wrc_kalker_cache kalker;
 } wrc_workspace;
 wrc_status wrc__workspace_init(const wrc_config *cfg, wrc_workspace *ws, wrc_error *err);
@@ -126,12 +134,14 @@ int wrc__cpu_has_avx2(void);
 wrc_tables *wrc__tables_create(int grid_x, int grid_y);
 void wrc__tables_free(wrc_tables *t);
 /* The fast kernels per instruction set. */
-void wrc__rows_generic(const wrc_config *, const wrc_prepared *, size_t, size_t, wrc_row_sum *);
+void wrc__rows_generic(const wrc_config *, const wrc_prepared *, size_t, size_t, wrc_row_sum *,
+                       void *);
 void wrc__rows_generic_float(const wrc_config *, const wrc_prepared *, size_t, size_t,
-                             wrc_row_sum *);
-void wrc__rows_avx2(const wrc_config *, const wrc_prepared *, size_t, size_t, wrc_row_sum *);
+                             wrc_row_sum *, void *);
+void wrc__rows_avx2(const wrc_config *, const wrc_prepared *, size_t, size_t, wrc_row_sum *,
+                    void *);
 void wrc__rows_avx2_float(const wrc_config *, const wrc_prepared *, size_t, size_t,
-                          wrc_row_sum *);
+                          wrc_row_sum *, void *);
 
 /* Checks one contact so that wrc__prepare() cannot fail on it. index names it. */
 wrc_status wrc__validate_contact(const wrc_config *cfg, const wrc_contact *c, size_t index,

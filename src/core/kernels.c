@@ -79,7 +79,7 @@ void wrc__tables_free(wrc_tables *t)
 }
 
 #define WRC_CHUNK_CONTACTS 256
-#define WRC_CHUNK_ROWS 16384
+#define WRC_CHUNK_ROWS 4096
 
 wrc_status wrc__workspace_init(const wrc_config *cfg, wrc_workspace *ws, wrc_error *err)
 {
@@ -88,7 +88,8 @@ wrc_status wrc__workspace_init(const wrc_config *cfg, wrc_workspace *ws, wrc_err
     ws->kalker.valid = 0;
     ws->prep = malloc(ws->chunk * sizeof *ws->prep);
     ws->rows = malloc(ws->chunk * (size_t)cfg->grid_y * sizeof *ws->rows);
-    if (!ws->prep || !ws->rows) {
+    ws->scratch = malloc(wrc__scratch_doubles(ws->chunk * (size_t)cfg->grid_y) * sizeof(double));
+    if (!ws->prep || !ws->rows || !ws->scratch) {
         wrc__workspace_free(ws);
         return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the workspace");
     }
@@ -99,8 +100,10 @@ void wrc__workspace_free(wrc_workspace *ws)
 {
     free(ws->prep);
     free(ws->rows);
+    free(ws->scratch);
     ws->prep = NULL;
     ws->rows = NULL;
+    ws->scratch = NULL;
 }
 
 void wrc__solve_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *contacts,
@@ -118,7 +121,7 @@ void wrc__solve_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_contac
         size_t count = n - base < ws->chunk ? n - base : ws->chunk;
         for (size_t k = 0; k < count; k++)
             wrc__prepare(cfg, &contacts[base + k], &ws->prep[k], &ws->kalker);
-        rows(cfg, ws->prep, 0, count * n0, ws->rows);
+        rows(cfg, ws->prep, 0, count * n0, ws->rows, ws->scratch);
         for (size_t k = 0; k < count; k++)
             wrc__finish_rows(cfg, &ws->prep[k], &ws->rows[k * n0], (int)n0, &results[base + k]);
     }

@@ -145,7 +145,7 @@ static void solve_rows(omp_state *s, const wrc_config *cfg, const wrc_contact *c
             size_t first = total * t / nt, end = total * (t + 1) / nt;
             if (first < end) {
                 if (fast)
-                    fast(cfg, ws->prep, first, end, ws->rows + first);
+                    fast(cfg, ws->prep, first, end, ws->rows + first, s->per_thread[t].scratch);
                 else
                     reference_rows(cfg, ws->prep, base, first, end, ws->rows, cells);
             }

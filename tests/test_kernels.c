@@ -1,0 +1,106 @@
+/* The fast FASTSIM kernels against the reference kernel (the ground truth): double within
+ * 1e-12 of f N, float within 1e-5; for every kernel this CPU can run, both bounds, grids
+ * of odd shapes and batches whose rows straddle the SIMD groups. */
+#include <stdlib.h>
+
+#include "test_util.h"
+
+static wrc_solver *make(wrc_kernel kernel, int gx, int gy, wrc_bound bound, wrc_precision p)
+{
+    wrc_options o;
+    wrc_options_init(&o);
+    o.backend = "serial";
+    o.kernel = kernel;
+    o.grid_x = gx;
+    o.grid_y = gy;
+    o.bound = bound;
+    o.precision = p;
+    wrc_solver *s = NULL;
+    wrc_status st = wrc_solver_create(&o, &s, NULL);
+    return st == WRC_OK ? s : NULL;
+}
+
+static void fast_kernels_match_the_reference(void **state)
+{
+    (void)state;
+    enum { N = 97 };
+    static wrc_contact c[N];
+    static wrc_result want[N], got[N];
+    uint64_t seed = 31337;
+    test_rng rng = {seed};
+    print_message("seed %llu\n", (unsigned long long)seed);
+    for (int k = 0; k < N; k++) {
+        double m = pow(10.0, rng_uniform(&rng, -6, -0.5));
+        c[k] = test_contact(m * rng_uniform(&rng, -1, 1), m * rng_uniform(&rng, -1, 1),
+                            30 * m * rng_uniform(&rng, -1, 1));
+        c[k].load = rng_uniform(&rng, 5e3, 1.2e5);
+        c[k].friction = rng_uniform(&rng, 0.1, 0.5);
+        c[k].geometry.rail_radius = rng_uniform(&rng, 0.15, 0.8);
+    }
+    static const int shapes[][2] = {{10, 10}, {2, 1}, {7, 3}, {13, 17}, {50, 50}, {33, 9}};
+    static const wrc_kernel kernels[] = {WRC_KERNEL_GENERIC, WRC_KERNEL_AVX2};
+    int ran = 0;
+    for (int p = 0; p < 2; p++)
+        for (int b = 0; b < 2; b++)
+            for (size_t g = 0; g < sizeof shapes / sizeof shapes[0]; g++) {
+                wrc_solver *ref = make(WRC_KERNEL_REFERENCE, shapes[g][0], shapes[g][1],
+                                       (wrc_bound)b, (wrc_precision)p);
+                assert_non_null(ref);
+                assert_string_equal(wrc_solver_kernel(ref), "reference");
+                assert_int_equal(wrc_solve(ref, c, N, want, NULL), WRC_OK);
+                for (size_t k = 0; k < 2; k++) {
+                    wrc_solver *s = make(kernels[k], shapes[g][0], shapes[g][1], (wrc_bound)b,
+                                         (wrc_precision)p);
+                    if (!s)
+                        continue; /* AVX2 absent here */
+                    ran++;
+                    double tol = p ? 1e-5 : 1e-12, worst = 0;
+                    /* the whole batch, and one contact alone (the tail groups) */
+                    assert_int_equal(wrc_solve(s, c, N, got, NULL), WRC_OK);
+                    for (int i = 0; i < N; i++) {
+                        double fn = c[i].friction * c[i].load;
+                        worst = fmax(worst, fmax(fabs(got[i].fx - want[i].fx), fabs(got[i].fy - want[i].fy)) / fn);
+                        assert_close(got[i].fx, want[i].fx, 0, tol * fn);
+                        assert_close(got[i].fy, want[i].fy, 0, tol * fn);
+                        assert_close(got[i].mz, want[i].mz, 0, tol * fn * want[i].a);
+                        assert_close(got[i].adhesion, want[i].adhesion, 0, p ? 1e-5 : 1e-12);
+                    }
+                    assert_int_equal(wrc_solve(s, c + 5, 1, got, NULL), WRC_OK);
+                    assert_close(got[0].fx, want[5].fx, 0, tol * c[5].friction * c[5].load);
+                    if (g == 0)
+                        print_message("%-7s %-6s %s: worst |dF|/(f N) = %.2g\n",
+                                      wrc_solver_kernel(s), p ? "float" : "double",
+                                      b ? "parabolic" : "elliptic", worst);
+                    wrc_solver_destroy(s);
+                }
+                wrc_solver_destroy(ref);
+            }
+    assert_true(ran > 0);
+}
+
+static void kernel_choice(void **state)
+{
+    (void)state;
+    wrc_solver *s = make(WRC_KERNEL_AUTO, 10, 10, WRC_BOUND_ELLIPTIC, WRC_PRECISION_DOUBLE);
+    assert_non_null(s);
+    const char *k = wrc_solver_kernel(s);
+    assert_true(strcmp(k, "avx2") == 0 || strcmp(k, "generic") == 0);
+    wrc_options o;
+    wrc_solver_options(s, &o);
+    assert_true(o.kernel == WRC_KERNEL_AVX2 || o.kernel == WRC_KERNEL_GENERIC);
+    wrc_solver_destroy(s);
+    wrc_options_init(&o);
+    o.kernel = (wrc_kernel)99;
+    wrc_error e;
+    assert_int_equal(wrc_solver_create(&o, &s, &e), WRC_INVALID_ARGUMENT);
+    assert_string_equal(e.field, "options.kernel");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(fast_kernels_match_the_reference),
+        cmocka_unit_test(kernel_choice),
+    };
+    return cmocka_run_group_tests_name("kernels", tests, NULL, NULL);
+}

@@ -1,0 +1,99 @@
+/* After a handle is created, wrc_solve allocates nothing. The test is linked with
+ * -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free, so every allocation made
+ * by libwrc's code (a static library, linked into this program) passes through the
+ * counters below. The OpenMP runtime is a shared library and not counted: the openmp
+ * backend starts its team when the handle is created (openmp.c). */
+#include <stdlib.h>
+
+#include "test_util.h"
+
+void *__real_malloc(size_t n);
+void *__real_calloc(size_t n, size_t m);
+void *__real_realloc(void *p, size_t n);
+void __real_free(void *p);
+
+static int counting, allocations;
+
+void *__wrap_malloc(size_t n);
+void *__wrap_calloc(size_t n, size_t m);
+void *__wrap_realloc(void *p, size_t n);
+void __wrap_free(void *p);
+
+void *__wrap_malloc(size_t n)
+{
+    allocations += counting;
+    return __real_malloc(n);
+}
+void *__wrap_calloc(size_t n, size_t m)
+{
+    allocations += counting;
+    return __real_calloc(n, m);
+}
+void *__wrap_realloc(void *p, size_t n)
+{
+    allocations += counting;
+    return __real_realloc(p, n);
+}
+void __wrap_free(void *p)
+{
+    allocations += counting && p;
+    __real_free(p);
+}
+
+static void solve_allocates_nothing(void **state)
+{
+    (void)state;
+    static const wrc_kernel kernels[] = {WRC_KERNEL_AUTO, WRC_KERNEL_REFERENCE};
+    enum { N = 700, G = 12 };
+    static wrc_contact c[N];
+    static wrc_result r[N];
+    static double px[4 * G * G];
+    for (int k = 0; k < N; k++)
+        c[k] = test_contact(1e-5 * (k % 50), -2e-4, 0.1);
+    for (size_t b = 0; b < wrc_backend_count(); b++) {
+        wrc_backend_info info;
+        wrc_backend_query(b, &info);
+        if (!info.available || strcmp(info.name, "opencl") == 0)
+            continue; /* the OpenCL driver's own allocations are not ours to count */
+        for (int k = 0; k < 2; k++)
+            for (int strategy = 0; strategy < 3; strategy++) {
+                wrc_options o;
+                wrc_options_init(&o);
+                o.backend = info.name;
+                o.kernel = kernels[k];
+                o.strategy = (wrc_strategy)strategy;
+                o.grid_x = o.grid_y = G;
+                wrc_solver *s;
+                /* creating does allocate: proof that the wrapping sees libwrc's calls */
+                allocations = 0;
+                counting = 1;
+                assert_int_equal(wrc_solver_create(&o, &s, NULL), WRC_OK);
+                assert_true(allocations > 0);
+                allocations = 0;
+                for (int rep = 0; rep < 3; rep++) {
+                    assert_int_equal(wrc_solve(s, c, N, r, NULL), WRC_OK);
+                    assert_int_equal(wrc_solve(s, c, 1, r, NULL), WRC_OK);
+                    wrc_cells cells = {px, NULL, NULL};
+                    assert_int_equal(wrc_solve(s, c, 4, r, &cells), WRC_OK);
+                    /* and the failing path */
+                    wrc_contact bad = c[0];
+                    bad.load = -1;
+                    assert_int_equal(wrc_solve(s, &bad, 1, r, NULL), WRC_INVALID_ARGUMENT);
+                }
+                counting = 0;
+                if (allocations)
+                    print_error("%s, kernel %d, strategy %d: %d allocations\n", info.name, k,
+                                strategy, allocations);
+                assert_int_equal(allocations, 0);
+                wrc_solver_destroy(s);
+            }
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(solve_allocates_nothing),
+    };
+    return cmocka_run_group_tests_name("noalloc", tests, NULL, NULL);
+}
