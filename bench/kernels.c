@@ -5,7 +5,7 @@
  * operations in flight: the vector width of the widest instruction set the CPU has).
  * FASTSIM needs per cell about 9 add/multiply-class operations and, where the cell slips,
  * one square root and one division; per row one square root; the Hertz part needs one
- * cbrt, one acos and about 20 scalar divisions. Divisions and square roots share the
+ * cbrt and about 12 scalar divisions (its validation included). Divisions and square roots share the
  * divider; multiply-adds run on the other pipes, so the floor is the larger of the two
  * sums, not their total. Slipping cells are counted on the same contacts, by the reference
  * kernel's per-cell output. */
@@ -26,7 +26,7 @@ static volatile double sink;
 
 /* Seconds per element of each operation, as vectors of the widest ISA here. */
 typedef struct unit_costs {
-    double div, sqrt, fma, scalar_div, cbrt, acos;
+    double div, sqrt, fma, scalar_div, cbrt;
 } unit_costs;
 
 enum { OPS = 1 << 20 };
@@ -137,11 +137,6 @@ static void scalar_costs(unit_costs *c)
         s += cbrt(1.5 + k * 1e-9);
     t1 = bench_now();
     c->cbrt = (t1 - t0) / (OPS / 8);
-    t0 = bench_now();
-    for (int k = 0; k < OPS / 8; k++)
-        s += acos(0.5 + k * 1e-9);
-    t1 = bench_now();
-    c->acos = (t1 - t0) / (OPS / 8);
     sink = s;
 }
 
@@ -184,9 +179,9 @@ static double slipping_cells(int grid, const wrc_contact *c, size_t n)
 static double floor_seconds(const unit_costs *u, int grid, double slips)
 {
     double cells = (double)grid * grid;
-    double divider = slips * (u->div + u->sqrt) + grid * u->sqrt + 20 * u->scalar_div;
+    double divider = slips * (u->div + u->sqrt) + grid * u->sqrt + 12 * u->scalar_div;
     double pipes = 9.0 * cells * u->fma;
-    return fmax(divider, pipes) + u->cbrt + u->acos;
+    return fmax(divider, pipes) + u->cbrt;
 }
 
 static double time_kernel(wrc_kernel kernel, wrc_precision prec, int grid, const wrc_contact *c,
@@ -225,8 +220,7 @@ int bench_kernels(const bench_args *a)
     for (int p = 0; p < 2; p++)
         printf("  %-6s div %.3f ns, sqrt %.3f ns, fma %.3f ns\n", p ? "float" : "double",
                u[p].div * 1e9, u[p].sqrt * 1e9, u[p].fma * 1e9);
-    printf("  scalar: div %.2f ns, cbrt %.2f ns, acos %.2f ns\n\n", u[0].scalar_div * 1e9,
-           u[0].cbrt * 1e9, u[0].acos * 1e9);
+    printf("  scalar: div %.2f ns, cbrt %.2f ns\n\n", u[0].scalar_div * 1e9, u[0].cbrt * 1e9);
     FILE *json = a->json ? bench_json_open(a->json, "kernels") : NULL;
     int first = 1;
     printf("%-9s %-6s %7s %5s %8s %11s %9s %10s %8s\n", "kernel", "prec", "grid", "n",
@@ -262,6 +256,66 @@ int bench_kernels(const bench_args *a)
                     }
                 }
     }
+    /* A real-time loop: one 4-contact step after another, each timed. */
+    {
+        wrc_options o;
+        wrc_options_init(&o);
+        o.backend = "serial";
+        wrc_solver *s;
+        if (wrc_solver_create(&o, &s, NULL) == WRC_OK) {
+            size_t steps = a->quick ? 10000 : 1000000;
+            double *t = malloc(steps * sizeof *t);
+            if (t) {
+                for (size_t i = 0; i < steps; i++) {
+                    double t0 = bench_now();
+                    wrc_solve(s, c + 4 * (i % 16), 4, r, NULL);
+                    t[i] = bench_now() - t0;
+                }
+                double med = bench_quantile(t, steps, 0.5), p99 = bench_quantile(t, steps, 0.99);
+                double p999 = bench_quantile(t, steps, 0.999), mx = bench_quantile(t, steps, 1.0);
+                printf("\n4-contact step, 10x10, serial (%s), %zu steps: median %.3f us, p99 %.3f us, "
+                       "p99.9 %.3f us, max %.1f us\n",
+                       wrc_solver_kernel(s), steps, med * 1e6, p99 * 1e6, p999 * 1e6, mx * 1e6);
+                free(t);
+            }
+            wrc_solver_destroy(s);
+        }
+    }
+#ifdef WRC_HAVE_OPENMP
+    /* Batches over all cores against one core, measured in the same run. */
+    {
+        static const size_t sizes[] = {1024, 65536};
+        size_t nmax = a->quick ? 1024 : 65536;
+        wrc_contact *bc = malloc(nmax * sizeof *bc);
+        wrc_result *br = malloc(nmax * sizeof *br);
+        if (bc && br) {
+            bench_contacts(bc, nmax, 4);
+            for (size_t q = 0; q < (a->quick ? 1u : 2u); q++) {
+                double sec[2];
+                const char *names[2] = {"serial", "openmp"};
+                for (int w = 0; w < 2; w++) {
+                    wrc_options o;
+                    wrc_options_init(&o);
+                    o.backend = names[w];
+                    o.strategy = WRC_STRATEGY_CONTACTS;
+                    o.threads = a->threads;
+                    wrc_solver *s;
+                    bench_timing tm;
+                    if (wrc_solver_create(&o, &s, NULL) != WRC_OK)
+                        break;
+                    bench_time_solve(s, bc, sizes[q], br, a->seconds, 3, &tm);
+                    sec[w] = tm.median;
+                    wrc_solver_destroy(s);
+                }
+                printf("batch %zu at 10x10: serial %.1f ns/contact, openmp (contacts, all cores) "
+                       "%.1f ns/contact: %.2fx\n",
+                       sizes[q], sec[0] / sizes[q] * 1e9, sec[1] / sizes[q] * 1e9, sec[0] / sec[1]);
+            }
+        }
+        free(bc);
+        free(br);
+    }
+#endif
     bench_json_close(json);
     return 0;
 }

@@ -27,8 +27,8 @@
 
 #include "../core/internal.h"
 
-#define WRC_OMP_ROWS_MIN_CELLS 400 /* 20 x 20 */
-#define WRC_OMP_INLINE_CELLS 300   /* 3 contacts at 10 x 10 */
+#define WRC_OMP_ROWS_MIN_CELLS 10000 /* 100 x 100: smaller single contacts lose (bench amdahl) */
+#define WRC_OMP_INLINE_CELLS 2000   /* 20 contacts at 10 x 10: waking the team costs ~1.5 us */
 
 typedef struct omp_state {
     int threads;
