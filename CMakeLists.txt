@@ -86,6 +86,24 @@ if(NOT WRC_WITH_OPENMP STREQUAL "OFF")
   endif()
 endif()
 
+if(NOT WRC_WITH_OPENCL STREQUAL "OFF")
+  find_package(OpenCL)
+  if(OpenCL_FOUND)
+    # The kernels are real .cl files, embedded as byte arrays; a change rebuilds them.
+    set(WRC_CL_C ${PROJECT_BINARY_DIR}/generated/fastsim_cl.c)
+    add_custom_command(OUTPUT ${WRC_CL_C}
+      COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/src/opencl/fastsim.cl -DOUT=${WRC_CL_C}
+        -DNAME=wrc__fastsim_cl -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+      DEPENDS src/opencl/fastsim.cl cmake/embed.cmake
+      COMMENT "Embedding src/opencl/fastsim.cl")
+    list(APPEND WRC_SOURCES src/opencl/opencl.c ${WRC_CL_C})
+    list(APPEND WRC_DEFINITIONS WRC_HAVE_OPENCL CL_TARGET_OPENCL_VERSION=120)
+    list(APPEND WRC_LINK OpenCL::OpenCL)
+  elseif(WRC_WITH_OPENCL STREQUAL "ON")
+    message(FATAL_ERROR "WRC_WITH_OPENCL=ON but no OpenCL headers and library were found")
+  endif()
+endif()
+
 add_library(wrc_objects OBJECT ${WRC_SOURCES})
 target_include_directories(wrc_objects PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -148,6 +166,14 @@ install(FILES ${PROJECT_BINARY_DIR}/wrcConfig.cmake ${PROJECT_BINARY_DIR}/wrcCon
 # The .pc file finds its prefix from its own place, so an installed tree can be moved.
 file(RELATIVE_PATH WRC_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 string(REGEX REPLACE "/$" "" WRC_PC_TO_PREFIX "${WRC_PC_TO_PREFIX}")
+# What a static link needs besides libwrc.a.
+set(WRC_PC_PRIVATE "-lm")
+if("WRC_HAVE_OPENMP" IN_LIST WRC_DEFINITIONS)
+  string(APPEND WRC_PC_PRIVATE " -fopenmp")
+endif()
+if("WRC_HAVE_OPENCL" IN_LIST WRC_DEFINITIONS)
+  string(APPEND WRC_PC_PRIVATE " -lOpenCL")
+endif()
 configure_file(cmake/wrc.pc.in ${PROJECT_BINARY_DIR}/wrc.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/wrc.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 

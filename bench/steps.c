@@ -1,5 +1,7 @@
 /* bench steps: time per simulation step for every backend, against the real-time budget
  * and beside the paper's platforms. */
+#define _POSIX_C_SOURCE 200809L
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -32,14 +34,21 @@ int bench_steps(const bench_args *a)
     FILE *json = a->json ? bench_json_open(a->json, "steps") : NULL;
     int first = 1;
     double serial_4_10 = 0.0;
-    printf("%-8s %-6s %6s %12s %12s %12s %14s %9s %9s\n", "backend", "grid", "n", "median/step",
+    printf("%-11s %-6s %6s %12s %12s %12s %14s %9s %9s\n", "backend", "grid", "n", "median/step",
            "p99/step", "ns/contact", "contacts/s", "of 1 ms", "of 2 ms");
     for (size_t b = 0; b < wrc_backend_count(); b++) {
         wrc_backend_info info;
         wrc_backend_query(b, &info);
         if (!info.available || (a->backend && strcmp(a->backend, info.name) != 0))
             continue;
+        /* opencl twice: the Hertz part on the host, then on the device */
+        int variants = strcmp(info.name, "opencl") == 0 ? 2 : 1;
+        for (int v = 0; v < variants; v++)
         for (size_t g = 0; g < n_grids; g++) {
+            if (variants == 2)
+                setenv("WRC_OPENCL_HERTZ", v ? "device" : "host", 1);
+            char label[16];
+            snprintf(label, sizeof label, "%s%s", info.name, variants == 2 ? (v ? "/dev" : "/host") : "");
             wrc_options o;
             wrc_options_init(&o);
             o.backend = info.name;
@@ -60,8 +69,8 @@ int bench_steps(const bench_args *a)
                 }
                 if (strcmp(info.name, "serial") == 0 && grids[g] == 10 && n == 4)
                     serial_4_10 = t.median;
-                printf("%-8s %3dx%-3d %6zu %9.3f us %9.3f us %12.1f %14.4g %8.2f%% %8.2f%%\n",
-                       info.name, grids[g], grids[g], n, t.median * 1e6, t.p99 * 1e6,
+                printf("%-11s %3dx%-3d %6zu %9.3f us %9.3f us %12.1f %14.4g %8.2f%% %8.2f%%\n",
+                       label, grids[g], grids[g], n, t.median * 1e6, t.p99 * 1e6,
                        t.median / (double)n * 1e9, (double)n / t.median, t.median / 1e-3 * 100,
                        t.median / 2e-3 * 100);
                 if (json) {
@@ -69,13 +78,15 @@ int bench_steps(const bench_args *a)
                             "%s{\"backend\": \"%s\", \"device\": \"%s\", \"grid\": %d, "
                             "\"contacts\": %zu, \"median_s\": %.6e, \"p99_s\": %.6e, "
                             "\"p999_s\": %.6e, \"calls\": %zu, \"contacts_per_s\": %.6e}",
-                            first ? "" : ",\n", info.name, wrc_solver_device(s), grids[g], n,
+                            first ? "" : ",\n", label, wrc_solver_device(s), grids[g], n,
                             t.median, t.p99, t.p999, t.calls, (double)n / t.median);
                     first = 0;
                 }
             }
             wrc_solver_destroy(s);
         }
+        if (variants == 2)
+            unsetenv("WRC_OPENCL_HERTZ");
     }
     if (serial_4_10 > 0) {
         printf("\nOne 4-contact step at 10x10 on serial: %.3f us. The paper's platforms:\n",

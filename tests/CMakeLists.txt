@@ -23,7 +23,8 @@ foreach(backend serial openmp opencl fpgaemu)
 endforeach()
 
 # Variants: single precision, and each of the openmp backend's strategies.
-foreach(variant "serial float" "openmp float" "openmp double rows" "openmp double contacts")
+foreach(variant "serial float" "openmp float" "openmp double rows" "openmp double contacts"
+    "opencl float")
   string(REPLACE " " "_" vname "${variant}")
   separate_arguments(vargs UNIX_COMMAND "${variant}")
   list(GET vargs 0 vbackend)
@@ -41,6 +42,14 @@ if(NOT WRC_SANITIZE)
   add_test(NAME test_noalloc COMMAND test_noalloc)
   set_tests_properties(test_noalloc PROPERTIES LABELS core)
 endif()
+
+wrc_test(test_opencl)
+add_test(NAME test_opencl COMMAND test_opencl)
+set_tests_properties(test_opencl PROPERTIES SKIP_RETURN_CODE 77 LABELS opencl)
+# The conformance suite again with the Hertz part on the device.
+add_test(NAME conformance_opencl_device_hertz COMMAND test_conformance opencl)
+set_tests_properties(conformance_opencl_device_hertz PROPERTIES SKIP_RETURN_CODE 77
+  LABELS "conformance;opencl" ENVIRONMENT WRC_OPENCL_HERTZ=device)
 
 find_package(Threads REQUIRED)
 wrc_test(test_openmp)

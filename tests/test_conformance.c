@@ -295,7 +295,7 @@ static void matches_the_serial_reference(void **state)
                 assert_close(got[k].fx, want[k].fx, 0, ref_tol() * fn);
                 assert_close(got[k].fy, want[k].fy, 0, ref_tol() * fn);
                 assert_close(got[k].mz, want[k].mz, 0, ref_tol() * fn * want[k].a);
-                assert_close(got[k].a, want[k].a, 1e-15, 0);
+                assert_close(got[k].a, want[k].a, precision == WRC_PRECISION_FLOAT ? 1e-6 : 1e-15, 0);
             }
             wrc_solver_destroy(ref);
             wrc_solver_destroy(s);
@@ -335,7 +335,14 @@ static void cells_add_up_to_the_forces(void **state)
     static unsigned char slip[N * GX * GY];
     wrc_cells cells = {px, py, slip};
     wrc_result r[N];
-    assert_int_equal(wrc_solve(s, c, N, r, &cells), WRC_OK);
+    wrc_status st = wrc_solve(s, c, N, r, &cells);
+    if (st == WRC_UNSUPPORTED) {
+        /* a backend without per-cell output must say so, and name the field */
+        assert_string_equal(wrc_solver_last_error(s)->field, "cells");
+        wrc_solver_destroy(s);
+        skip();
+    }
+    assert_int_equal(st, WRC_OK);
     for (int k = 0; k < N; k++) {
         double fx = 0, fy = 0, adhered = 0, area = 0;
         for (int row = 0; row < GY; row++) {

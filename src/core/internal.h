@@ -51,6 +51,8 @@ typedef struct wrc_kalker_cache {
 } wrc_kalker_cache;
 void wrc__kalker_cached(wrc_kalker_cache *cache, double a_over_b, double poisson,
                         wrc_creep_coefficients *out);
+/* The reciprocals of Kalker's table, [branch][row][9] as kalker_table.h (for devices). */
+const double *wrc__kalker_inverse_table(void);
 
 /* ---- the solver's configuration, as the backends see it -------------------------------- */
 /* Per-handle column tables of the fast kernels (fast_kernel.h). */

@@ -94,3 +94,8 @@ wrc_status wrc_kalker_coefficients(double a_over_b, double poisson, wrc_creep_co
     wrc__kalker_lookup(a_over_b, poisson, out);
     return WRC_OK;
 }
+
+const double *wrc__kalker_inverse_table(void)
+{
+    return &kalker_inverse[0][0][0];
+}
