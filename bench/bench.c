@@ -109,7 +109,7 @@ void bench_json_close(FILE *f)
 static void usage(FILE *f)
 {
     fprintf(f, "usage: bench [steps|amdahl|kernels] [--quick] [--seconds S] [--backend NAME] [--threads N]\n"
-               "             [--json FILE]\n\n"
+               "             [--json FILE] [--svg FILE]\n\n"
                "steps: time per simulation step (one wrc_solve call) for every available\n"
                "       backend, small steps and large batches, grids 10x10 to 50x50.\n"
                "amdahl: speed-up of openmp over serial per strategy and thread count, beside\n"
@@ -121,7 +121,7 @@ static void usage(FILE *f)
 
 int main(int argc, char **argv)
 {
-    bench_args a = {0, 0.2, NULL, NULL, 0};
+    bench_args a = {0, 0.2, NULL, NULL, NULL, 0};
     const char *mode = "steps";
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--quick") == 0) {
@@ -131,6 +131,8 @@ int main(int argc, char **argv)
             a.seconds = atof(argv[++i]);
         } else if (strcmp(argv[i], "--json") == 0 && i + 1 < argc) {
             a.json = argv[++i];
+        } else if (strcmp(argv[i], "--svg") == 0 && i + 1 < argc) {
+            a.svg = argv[++i];
         } else if (strcmp(argv[i], "--backend") == 0 && i + 1 < argc) {
             a.backend = argv[++i];
         } else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {

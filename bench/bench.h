@@ -10,6 +10,7 @@ typedef struct bench_args {
     int quick;          /* a smoke run: few repetitions, small sizes */
     double seconds;     /* time budget per measured configuration */
     const char *json;   /* write the records here (NULL: none) */
+    const char *svg;    /* steps: the plot of time per step (NULL: none) */
     const char *backend;/* only this backend (NULL: every available) */
     int threads;
 } bench_args;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "bench.h"
+#include "../src/cli/svg.h"
 
 /* The paper's platforms for one 4-contact step (section 1 and 5). */
 static const struct {
@@ -32,6 +33,13 @@ int bench_steps(const bench_args *a)
         return 1;
     bench_contacts(c, max_n, 1);
     FILE *json = a->json ? bench_json_open(a->json, "steps") : NULL;
+    /* for the plot: time per step against contacts per step, 10x10, per backend variant */
+    enum { MAXV = 8 };
+    static double plot_x[6], plot_y[MAXV][6];
+    static char plot_names[MAXV][16];
+    const char *plot_name_ptr[MAXV];
+    const double *plot_series[MAXV];
+    int n_series = 0;
     int first = 1;
     double serial_4_10 = 0.0;
     printf("%-11s %-6s %6s %12s %12s %12s %14s %9s %9s\n", "backend", "grid", "n", "median/step",
@@ -69,6 +77,16 @@ int bench_steps(const bench_args *a)
                 }
                 if (strcmp(info.name, "serial") == 0 && grids[g] == 10 && n == 4)
                     serial_4_10 = t.median;
+                if (grids[g] == 10 && n_series < MAXV) {
+                    plot_x[k] = (double)n;
+                    plot_y[n_series][k] = t.median;
+                    if (k == n_sizes - 1) {
+                        snprintf(plot_names[n_series], sizeof plot_names[0], "%s", label);
+                        plot_name_ptr[n_series] = plot_names[n_series];
+                        plot_series[n_series] = plot_y[n_series];
+                        n_series++;
+                    }
+                }
                 printf("%-11s %3dx%-3d %6zu %9.3f us %9.3f us %12.1f %14.4g %8.2f%% %8.2f%%\n",
                        label, grids[g], grids[g], n, t.median * 1e6, t.p99 * 1e6,
                        t.median / (double)n * 1e9, (double)n / t.median, t.median / 1e-3 * 100,
@@ -94,6 +112,15 @@ int bench_steps(const bench_args *a)
         for (size_t i = 0; i < sizeof paper / sizeof paper[0]; i++)
             printf("  %-30s %8.3f ms per step: %10.0f x slower than serial here\n", paper[i].name,
                    paper[i].seconds_per_4 * 1e3, paper[i].seconds_per_4 / serial_4_10);
+    }
+    if (a->svg && n_series) {
+        svg_panel p = {"Time per simulation step, 10x10 grid", "contacts per step",
+                       "seconds per step", plot_x, plot_series, plot_name_ptr, n_series, n_sizes,
+                       1, 1};
+        if (svg_write(a->svg, &p, 1))
+            printf("plot: %s\n", a->svg);
+        else
+            fprintf(stderr, "bench: cannot write '%s'\n", a->svg);
     }
     bench_json_close(json);
     free(c);

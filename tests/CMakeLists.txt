@@ -58,6 +58,13 @@ add_test(NAME test_openmp COMMAND test_openmp)
 set_tests_properties(test_openmp PROPERTIES SKIP_RETURN_CODE 77 LABELS openmp)
 
 if(WRC_BUILD_TOOLS)
+  wrc_test(test_vehicle)
+  target_link_libraries(test_vehicle PRIVATE wrc_sim)
+  add_test(NAME test_vehicle COMMAND test_vehicle)
+  set_tests_properties(test_vehicle PROPERTIES LABELS sim)
+  # a short smoke run of the bench: it must run; no timing is asserted
+  add_test(NAME bench_smoke COMMAND wrc_bench --quick)
+  set_tests_properties(bench_smoke PROPERTIES LABELS bench)
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:wrc_cli>
     ${CMAKE_CURRENT_BINARY_DIR}/cli)
   set_tests_properties(cli PROPERTIES LABELS cli)

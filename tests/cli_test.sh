@@ -56,7 +56,28 @@ expect_ok "2 contacts" solve --input "$work/in.csv" --output "$work/out.csv" --y
 if [ "$(wc -l <"$work/out.csv")" = 3 ] && head -1 "$work/out.csv" | grep -q "index,a,b,Fx,Fy,Mz,adhesion"; then ok; else bad "out.csv malformed"; fi
 if awk -F, 'NR==2 && $4 < 0 {f=1} NR==3 && $4 > 0 {g=1} END {exit !(f && g)}' "$work/out.csv"; then ok; else bad "out.csv forces have wrong signs"; fi
 
+# the vehicle in the loop, its trace read back by solve and replay
+expect_ok "real-time factor" sim --duration 0.3 --quiet --out "$work/sim" --backend serial
+for f in trace.csv forces.svg summary.json; do
+    if [ -s "$work/sim/$f" ]; then ok; else bad "sim did not write $f"; fi
+done
+if grep -q '"contact_law_latency_s": {"median"' "$work/sim/summary.json"; then ok; else bad "summary.json lacks the latency"; fi
+if head -1 "$work/sim/trace.csv" | grep -q "c0_N,c0_a,c0_b,c0_xi,c0_eta,c0_phi,c0_f,c0_Fx,c0_Fy,c0_Mz"; then ok; else bad "trace header"; fi
+expect_ok "contacts on" solve --input "$work/sim/trace.csv" --prefix c0_ --output "$work/c0.csv" --backend serial
+# the trace's forces are what solve computes again from its columns
+if paste -d, <(tail -n +2 "$work/c0.csv" | cut -d, -f4) <(tail -n +2 "$work/sim/trace.csv" | cut -d, -f16) |
+    awk -F, '{d = $1 - $2; if (d < 0) d = -d; if (d > 1e-6 * (1 + ($2 < 0 ? -$2 : $2))) bad = 1} END {exit bad}'; then ok; else bad "solve of the trace differs from the trace"; fi
+expect_ok "relative error of Fx: max 0;" replay "$work/sim/trace.csv" --backend serial
+expect_ok "relative error of Fx" replay "$work/sim/trace.csv" --backend serial --precision float --contacts 2
+expect_ok "ERRI alignment" sim --help
+expect_ok "real-time factor" sim --track straight --irregularity low --duration 0.2 --quiet --speed 25
+
 # bad flags and values
+expect_fail "--track: 'loop'" sim --track loop
+expect_fail "--speed: -3 must be positive" sim --speed -3
+expect_fail "--irregularity: 'bumpy'" sim --irregularity bumpy
+expect_fail "a trace file is required" replay --backend serial
+expect_fail "--geometry: cannot open" sim --geometry /nonexistent.csv
 expect_fail "unknown command 'frobnicate'" frobnicate
 expect_fail "unknown option '--lod'" solve --lod 1
 expect_fail "unknown option '--bogus'" backends --bogus

@@ -44,5 +44,7 @@ void cli_json_string(FILE *f, const char *s);
 int cmd_backends(int argc, char **argv);
 int cmd_hertz(int argc, char **argv);
 int cmd_solve(int argc, char **argv);
+int cmd_sim(int argc, char **argv);
+int cmd_replay(int argc, char **argv);
 
 #endif

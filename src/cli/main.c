@@ -11,6 +11,8 @@ static const struct {
     {"backends", cmd_backends, "list the backends and whether each runs here"},
     {"hertz", cmd_hertz, "solve the Hertz normal contact: ellipse, pressure, approach"},
     {"solve", cmd_solve, "creep forces of one contact, or of a CSV batch"},
+    {"sim", cmd_sim, "a two-axle vehicle in the loop: trace, plot, timing per step"},
+    {"replay", cmd_replay, "re-run a trace's contacts through a backend against a reference"},
 };
 
 static void usage(FILE *f)
