@@ -104,6 +104,11 @@ if(NOT WRC_WITH_OPENCL STREQUAL "OFF")
   endif()
 endif()
 
+if(WRC_WITH_FPGAEMU)
+  list(APPEND WRC_SOURCES src/fpgaemu/fpgaemu.c src/fpgaemu/program.c src/fpgaemu/schedule.c)
+  list(APPEND WRC_DEFINITIONS WRC_HAVE_FPGAEMU)
+endif()
+
 add_library(wrc_objects OBJECT ${WRC_SOURCES})
 target_include_directories(wrc_objects PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

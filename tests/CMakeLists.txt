@@ -16,7 +16,7 @@ endforeach()
 
 # The conformance suite: the same bodies on every backend, skipped (77) where absent.
 wrc_test(test_conformance)
-foreach(backend serial openmp opencl fpgaemu)
+foreach(backend serial openmp opencl)
   add_test(NAME conformance_${backend} COMMAND test_conformance ${backend})
   set_tests_properties(conformance_${backend} PROPERTIES SKIP_RETURN_CODE 77
     LABELS "conformance;${backend}")
@@ -24,7 +24,7 @@ endforeach()
 
 # Variants: single precision, and each of the openmp backend's strategies.
 foreach(variant "serial float" "openmp float" "openmp double rows" "openmp double contacts"
-    "opencl float")
+    "opencl float" "fpgaemu float")
   string(REPLACE " " "_" vname "${variant}")
   separate_arguments(vargs UNIX_COMMAND "${variant}")
   list(GET vargs 0 vbackend)

@@ -252,6 +252,19 @@ static void original_and_restructured_agree(void **state)
     static wrc_result a[N], b[N];
     for (int k = 0; k < N; k++)
         c[k] = random_contact(&rng);
+    wrc_options o;
+    wrc_options_init(&o);
+    o.backend = backend;
+    o.precision = precision;
+    o.form = WRC_FASTSIM_ORIGINAL;
+    wrc_solver *probe = NULL;
+    wrc_error e;
+    if (wrc_solver_create(&o, &probe, &e) == WRC_UNSUPPORTED) {
+        /* a backend that runs only the restructured form (fpgaemu) must say so */
+        assert_string_equal(e.field, "options.form");
+        skip();
+    }
+    wrc_solver_destroy(probe);
     wrc_solver *orig = make(backend, 10, 10, WRC_BOUND_ELLIPTIC, precision, WRC_FASTSIM_ORIGINAL);
     wrc_solver *rest = make(backend, 10, 10, WRC_BOUND_ELLIPTIC, precision, WRC_FASTSIM_RESTRUCTURED);
     assert_int_equal(wrc_solve(orig, c, N, a, NULL), WRC_OK);

@@ -74,7 +74,9 @@ static void solve_allocates_nothing(void **state)
                     assert_int_equal(wrc_solve(s, c, N, r, NULL), WRC_OK);
                     assert_int_equal(wrc_solve(s, c, 1, r, NULL), WRC_OK);
                     wrc_cells cells = {px, NULL, NULL};
-                    assert_int_equal(wrc_solve(s, c, 4, r, &cells), WRC_OK);
+                    wrc_status cs = wrc_solve(s, c, 4, r, &cells);
+                    /* fpgaemu has no per-cell output, and says so */
+                    assert_int_equal(cs, strcmp(info.name, "fpgaemu") ? WRC_OK : WRC_UNSUPPORTED);
                     /* and the failing path */
                     wrc_contact bad = c[0];
                     bad.load = -1;

@@ -55,10 +55,14 @@ typedef struct wrc_options {
     int grid_y;                  /* n0: rows along y, 1..WRC_GRID_MAX (10) */
     wrc_bound bound;             /* WRC_BOUND_ELLIPTIC */
     wrc_hertz_mode hertz_mode;   /* WRC_HERTZ_TABLE */
-    wrc_precision precision;     /* WRC_PRECISION_DOUBLE */
+    wrc_precision precision;     /* WRC_PRECISION_DOUBLE; fpgaemu always computes in single,
+                                    Hertz included (wrc_solver_options shows it) */
     wrc_fastsim_form form;       /* WRC_FASTSIM_RESTRUCTURED */
     int threads;                 /* 0: the machine's cores (parallel backends) */
-    const char *device;          /* backend-specific device selector (NULL: default) */
+    const char *device;          /* backend-specific device selector (NULL: default); opencl:
+                                    index or name part; fpgaemu: "processors=5,fpus=1:2:2:2"
+                                    and/or "private" (processors default to the largest
+                                    divisor of grid_y not above 5) */
     wrc_strategy strategy;       /* WRC_STRATEGY_AUTO */
     wrc_kernel kernel;           /* WRC_KERNEL_AUTO; per-cell output always runs REFERENCE */
 } wrc_options;

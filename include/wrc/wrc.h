@@ -9,5 +9,6 @@
 #include <wrc/creepage.h>
 #include <wrc/solver.h>
 #include <wrc/amdahl.h>
+#include <wrc/fpgaemu.h>
 
 #endif

@@ -13,6 +13,7 @@ static const struct {
     {"solve", cmd_solve, "creep forces of one contact, or of a CSV batch"},
     {"sim", cmd_sim, "a two-axle vehicle in the loop: trace, plot, timing per step"},
     {"replay", cmd_replay, "re-run a trace's contacts through a backend against a reference"},
+    {"emu", cmd_emu, "the paper's FPGA design, emulated: cycles, stalls, operation counts"},
 };
 
 static void usage(FILE *f)

@@ -152,7 +152,8 @@ wrc_status wrc_solver_create(const wrc_options *o, wrc_solver **out, wrc_error *
     h->cfg.grid_y = o->grid_y;
     h->cfg.bound = o->bound;
     h->cfg.hertz_mode = o->hertz_mode;
-    h->cfg.precision = o->precision;
+    /* the emulated FPGA computes in single precision, whatever is asked */
+    h->cfg.precision = id == WRC_BACKEND_FPGAEMU ? WRC_PRECISION_FLOAT : o->precision;
     h->cfg.form = o->form;
     h->cfg.threads = o->threads;
     h->cfg.strategy = o->strategy;

@@ -1,0 +1,84 @@
+#ifndef WRC_FPGAEMU_H
+#define WRC_FPGAEMU_H
+
+#include <stddef.h>
+#include <wrc/solver.h>
+#include <wrc/status.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* An emulation of the paper's FPGA design (Zhou, Mei, Freear, section 3): CPU0 with its
+ * own add, mul, div and sqrt FPUs for the Hertz part and the final summation; n_p FASTSIM
+ * processors, each owning n0 / n_p rows combined into one task stream, sharing a pool of
+ * buffered FPUs whose tokens circulate through a ring of the processors. It computes the
+ * forces in IEEE single precision, operation by operation as the processors would issue
+ * them, and counts the cycles. See docs/fpgaemu.md for the model and its assumptions. */
+
+enum { WRC_FPU_ADD = 0, WRC_FPU_MUL = 1, WRC_FPU_DIV = 2, WRC_FPU_SQRT = 3, WRC_FPU_TYPES = 4 };
+
+typedef struct wrc_fpgaemu_config {
+    size_t struct_size;
+    int processors;                  /* n_p, a divisor of n0 (5) */
+    int fpus[WRC_FPU_TYPES];         /* the shared pool: add, mul, div, sqrt (1, 2, 2, 2) */
+    int private_fpus;                /* 1: one set of 1, 1, 1, 1 per processor, no tokens */
+    int latency_initial[WRC_FPU_TYPES];    /* Table 2: 7, 12, 35, 33 cycles */
+    int latency_subsequent[WRC_FPU_TYPES]; /* Table 2: 3, 8, 31, 29 cycles */
+    int iowr_base, iowr_per_set;     /* IOWR of c operand sets: base + c * per_set (3, 18) */
+    int iord_per_result;             /* IORD of c results: c * this (15) */
+    int buffer_cycles;               /* per operand set or result through a FIFO (1) */
+    int token_read, token_pass;      /* cycles to read a token from / pass it to a FIFO (2, 2) */
+    int compensator[WRC_FPU_TYPES];  /* the hybrid DAG's tc: add 1, mul 2, div 4, sqrt 3 */
+    double clock_hz;                 /* 60e6 */
+} wrc_fpgaemu_config;
+
+/* The paper's design: 5 processors, pool 1/2/2/2, costs of Table 2 and section 3. */
+WRC_API void wrc_fpgaemu_config_init(wrc_fpgaemu_config *config);
+
+typedef struct wrc_fpgaemu_processor {
+    double busy, stall_token, stall_result; /* cycles */
+} wrc_fpgaemu_processor;
+
+#define WRC_FPGAEMU_MAX_PROCESSORS 64
+
+typedef struct wrc_fpgaemu_report {
+    double hertz_cycles, fastsim_cycles, sum_cycles; /* one contact */
+    double serial_cycles;    /* the K contacts one after another */
+    double pipelined_cycles; /* the K contacts with Hertz and FASTSIM pipelined (Fig. 15) */
+    double stall_fraction;   /* FASTSIM processor cycles waiting for a token or a result */
+    int processors, rows_per_processor;
+    wrc_fpgaemu_processor processor[WRC_FPGAEMU_MAX_PROCESSORS];
+    /* floating-point operations per contact: [part][add/sub, mul, div, sqrt], part 0 Hertz,
+     * 1 FASTSIM, 2 the final summation */
+    long ops[3][WRC_FPU_TYPES];
+    double clock_hz;
+    double latency_s;        /* pipelined_cycles / clock_hz */
+    size_t contacts;
+} wrc_fpgaemu_report;
+
+/* Emulates K = n contacts on a grid (grid_x cells a row, grid_y rows, elliptic or
+ * parabolic bound): fills *report and, if results is not NULL, the forces the FPGA
+ * computes. Statuses as wrc_solve's, and WRC_INVALID_ARGUMENT for a configuration the
+ * design cannot take (processors not dividing grid_y, a pool without some FPU type...). */
+WRC_API wrc_status wrc_fpgaemu_run(const wrc_fpgaemu_config *config, int grid_x, int grid_y,
+                                   wrc_bound bound, const wrc_contact *contacts, size_t n,
+                                   wrc_fpgaemu_report *report, wrc_result *results,
+                                   wrc_error *err);
+
+/* A small task list on the emulated FASTSIM part (for tests and docs: the paper's Fig. 7,
+ * 12 and 13): tasks are (type, operand a, operand b) with operands < 0 naming inputs and
+ * >= 0 earlier tasks; every processor runs the list with `combined` operand sets a task.
+ * Writes the hybrid-DAG HLFET order to order (2n entries: task * 2 for its IOWR, + 1 for
+ * its IORD) and, if cycles is not NULL, the cycles until the last of config->processors
+ * processors is done; if per_processor is not NULL, their busy and stall cycles. */
+WRC_API wrc_status wrc_fpgaemu_tasks(const wrc_fpgaemu_config *config, const int *types,
+                                     const int *a, const int *b, int n, int combined,
+                                     int *order, double *cycles,
+                                     wrc_fpgaemu_processor *per_processor);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,466 @@
+/* The fpgaemu backend and the public emulation API (include/wrc/fpgaemu.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../core/internal.h"
+#include "program.h"
+#include "schedule.h"
+
+void wrc_fpgaemu_config_init(wrc_fpgaemu_config *c)
+{
+    if (!c)
+        return;
+    static const int init[] = {7, 12, 35, 33}, sub[] = {3, 8, 31, 29}, tc[] = {1, 2, 4, 3};
+    memset(c, 0, sizeof *c);
+    c->struct_size = sizeof *c;
+    c->processors = 5;
+    c->fpus[WRC_FPU_ADD] = 1;
+    c->fpus[WRC_FPU_MUL] = 2;
+    c->fpus[WRC_FPU_DIV] = 2;
+    c->fpus[WRC_FPU_SQRT] = 2;
+    for (int t = 0; t < WRC_FPU_TYPES; t++) {
+        c->latency_initial[t] = init[t];
+        c->latency_subsequent[t] = sub[t];
+        c->compensator[t] = tc[t];
+    }
+    /* IOWR 21 (one set) and 39 (two): 3 + 18 c; IORD 15 and 30: 15 c */
+    c->iowr_base = 3;
+    c->iowr_per_set = 18;
+    c->iord_per_result = 15;
+    c->buffer_cycles = 1;
+    /* not in the paper: one Avalon read of the token FIFO and one write, each about as
+     * long as the paper's per-operand share of an IOWR net of its preparation; 2 cycles */
+    c->token_read = 2;
+    c->token_pass = 2;
+    c->clock_hz = 60e6;
+}
+
+static wrc_status check_config(const wrc_fpgaemu_config *c, int n0, wrc_error *err)
+{
+    if (!c || c->struct_size < sizeof *c)
+        return wrc__fail(err, WRC_INVALID_ARGUMENT, "config", NAN,
+                         "the emulator configuration is missing or not initialised "
+                         "(wrc_fpgaemu_config_init)");
+    if (c->processors < 1 || c->processors > WRC_FPGAEMU_MAX_PROCESSORS || n0 % c->processors)
+        return wrc__fail(err, WRC_INVALID_ARGUMENT, "processors", (double)c->processors,
+                         "processors = %d must divide the %d rows (mod(n0, n_p) = 0, eq. 22) "
+                         "and be at most %d",
+                         c->processors, n0, WRC_FPGAEMU_MAX_PROCESSORS);
+    for (int t = 0; t < WRC_FPU_TYPES; t++) {
+        if (c->fpus[t] < 1 || c->fpus[t] > 16)
+            return wrc__fail(err, WRC_INVALID_ARGUMENT, "fpus", (double)c->fpus[t],
+                             "the pool needs 1 to 16 FPUs of each type (add, mul, div, sqrt)");
+        if (c->latency_initial[t] < 1 || c->latency_subsequent[t] < 1 || c->compensator[t] < 0)
+            return wrc__fail(err, WRC_INVALID_ARGUMENT, "latency", NAN,
+                             "FPU latencies must be at least one cycle");
+    }
+    if (c->iowr_base < 0 || c->iowr_per_set < 1 || c->iord_per_result < 1 || c->buffer_cycles < 0 ||
+        c->token_read < 0 || c->token_pass < 0 || !(c->clock_hz > 0))
+        return wrc__fail(err, WRC_INVALID_ARGUMENT, "costs", NAN,
+                         "processor costs must be non-negative (IOWR and IORD at least one "
+                         "cycle a set) and the clock positive");
+    return WRC_OK;
+}
+
+/* Everything built once for a configuration and grid. */
+typedef struct emu {
+    wrc_fpgaemu_config cfg;
+    int m0, n0, rows_per;
+    wrc_bound bound;
+    double pressure_sum;
+    hertz_prog hertz[3]; /* by geometry kind */
+    row_prog row;
+    sum_prog sum;
+    task_order o_hertz, o_row, o_sum;
+    run_cost c_hertz, c_row, c_sum;
+    float *regs, *hertz_table, kalker_rows[60];
+    wrc_kalker_cache kalker;
+    double *row_out; /* [n0][5]: fx, fy, mz, count, ds */
+    char device[128];
+} emu;
+
+static void emu_free(emu *e)
+{
+    if (!e)
+        return;
+    for (int k = 0; k < 3; k++)
+        prog_free(&e->hertz[k].p);
+    prog_free(&e->row.p);
+    sum_free(&e->sum);
+    task_order_free(&e->o_hertz);
+    task_order_free(&e->o_row);
+    task_order_free(&e->o_sum);
+    free(e->regs);
+    free(e->hertz_table);
+    free(e->row_out);
+    free(e);
+}
+
+static wrc_status emu_build(const wrc_fpgaemu_config *cfg, int m0, int n0, wrc_bound bound,
+                            emu **out, wrc_error *err)
+{
+    wrc_status s = check_config(cfg, n0, err);
+    if (s)
+        return s;
+    emu *e = calloc(1, sizeof *e);
+    if (!e)
+        return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "out of memory");
+    e->cfg = *cfg;
+    e->m0 = m0;
+    e->n0 = n0;
+    e->rows_per = n0 / cfg->processors;
+    e->bound = bound;
+    e->pressure_sum = wrc__pressure_sum(m0, n0, bound);
+    int ok = 1;
+    for (int k = 0; k < 3; k++)
+        ok &= build_hertz(&e->hertz[k], k, e->pressure_sum);
+    ok = ok && build_row(&e->row, m0, n0, bound == WRC_BOUND_PARABOLIC) && build_sum(&e->sum, n0);
+    /* the processors' orders and costs: CPU0's tasks single, the FASTSIM rows combined */
+    ok = ok && schedule_program(&e->hertz[1].p, cfg, 1, &e->o_hertz) &&
+         schedule_program(&e->row.p, cfg, e->rows_per, &e->o_row) &&
+         schedule_program(&e->sum.p, cfg, 1, &e->o_sum);
+    if (ok) {
+        time_private(cfg, &e->o_hertz, 1, &e->c_hertz);
+        time_shared(cfg, &e->o_row, cfg->processors, e->rows_per, &e->c_row);
+        time_private(cfg, &e->o_sum, 1, &e->c_sum);
+        ok = e->c_hertz.cycles >= 0 && e->c_row.cycles >= 0 && e->c_sum.cycles >= 0;
+    }
+    int regs = e->row.p.n_regs;
+    for (int k = 0; k < 3; k++)
+        regs = e->hertz[k].p.n_regs > regs ? e->hertz[k].p.n_regs : regs;
+    regs = e->sum.p.n_regs > regs ? e->sum.p.n_regs : regs;
+    e->regs = malloc((size_t)regs * sizeof *e->regs);
+    e->hertz_table = malloc(3 * (size_t)wrc__hertz_table_count * sizeof *e->hertz_table);
+    e->row_out = malloc(5 * (size_t)n0 * sizeof *e->row_out);
+    if (!ok || !e->regs || !e->hertz_table || !e->row_out) {
+        emu_free(e);
+        return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not build the emulation");
+    }
+    for (int i = 0; i < 3 * wrc__hertz_table_count; i++)
+        e->hertz_table[i] = (float)wrc__hertz_table[i / 3][i % 3];
+    snprintf(e->device, sizeof e->device, "FPGA emulation: %d processors, pool %d/%d/%d/%d%s, single",
+             cfg->processors, cfg->fpus[0], cfg->fpus[1], cfg->fpus[2], cfg->fpus[3],
+             cfg->private_fpus ? " (private sets)" : "");
+    *out = e;
+    return WRC_OK;
+}
+
+/* The forces the FPGA computes for one validated contact. */
+static void emu_contact(emu *e, const wrc_contact *c, wrc_result *res)
+{
+    int kind = c->geometry.kind == WRC_GEOMETRY_RADII ? 1 : c->geometry.kind == WRC_GEOMETRY_SEMI_AXES ? 2 : 0;
+    hertz_prog *h = &e->hertz[kind];
+    /* the host writes Kalker's rows at this nu into the table memory */
+    if (!e->kalker.valid || e->kalker.poisson != c->poisson) {
+        wrc_creep_coefficients k;
+        wrc__kalker_cached(&e->kalker, 1.0, c->poisson, &k);
+        for (int b = 0; b < 2; b++)
+            for (int i = 0; i < 10; i++)
+                for (int q = 0; q < 3; q++)
+                    e->kalker_rows[(b * 10 + i) * 3 + q] = (float)e->kalker.rows[b][i][q];
+    }
+    const float *tables[2] = {e->hertz_table, e->kalker_rows};
+    float *r = e->regs;
+    memcpy(r, h->p.init, (size_t)h->p.n_regs * sizeof *r);
+    double g[3];
+    if (kind == 1) {
+        g[0] = c->geometry.rolling_radius;
+        g[1] = c->geometry.wheel_radius;
+        g[2] = c->geometry.rail_radius;
+    } else if (kind == 2) {
+        g[0] = c->geometry.semi_axis_a;
+        g[1] = c->geometry.semi_axis_b;
+        g[2] = 0;
+    } else {
+        g[0] = c->geometry.curvature_a;
+        g[1] = c->geometry.curvature_b;
+        g[2] = 0;
+    }
+    const double in[] = {c->load, c->young, c->poisson, c->shear, c->friction, c->xi, c->eta,
+                         c->phi, g[0], g[1], g[2]};
+    const int slot[] = {h->in_load, h->in_young, h->in_poisson, h->in_shear, h->in_friction,
+                        h->in_xi, h->in_eta, h->in_phi, h->in_g0, h->in_g1, h->in_g2};
+    for (int i = 0; i < 11; i++)
+        r[slot[i]] = (float)in[i];
+    prog_run(&h->p, r, tables);
+    const float a = r[h->out_a], b = r[h->out_b], cx = r[h->out_cx], cy = r[h->out_cy];
+    const float cs = r[h->out_cs], fs = r[h->out_fs];
+    res->a = a;
+    res->b = b;
+    res->c11 = r[h->out_c11];
+    res->c22 = r[h->out_c22];
+    res->c23 = r[h->out_c23];
+    /* the FASTSIM processors, row by row (the same operations whichever processor) */
+    row_prog *rp = &e->row;
+    double adhered = 0, area = 0;
+    for (int row = 0; row < e->n0; row++) {
+        memcpy(r, rp->p.init, (size_t)rp->p.n_regs * sizeof *r);
+        r[rp->in_a] = a;
+        r[rp->in_b] = b;
+        r[rp->in_cx] = cx;
+        r[rp->in_cy] = cy;
+        r[rp->in_cs] = cs;
+        r[rp->in_fs] = fs;
+        r[rp->in_yb] = (float)(2 * row + 1 - e->n0) / (float)e->n0;
+        prog_run(&rp->p, r, tables);
+        double *o = &e->row_out[5 * row];
+        o[0] = r[rp->out_fx];
+        o[1] = r[rp->out_fy];
+        o[2] = r[rp->out_mz];
+        o[3] = r[rp->out_count];
+        o[4] = r[rp->out_ds];
+        adhered += o[3] * o[4];
+        area += (double)e->m0 * o[4];
+    }
+    /* CPU0's final summation */
+    sum_prog *sp = &e->sum;
+    memcpy(r, sp->p.init, (size_t)sp->p.n_regs * sizeof *r);
+    for (int row = 0; row < e->n0; row++)
+        for (int q = 0; q < 3; q++)
+            r[sp->in[3 * row + q]] = (float)e->row_out[5 * row + q];
+    prog_run(&sp->p, r, tables);
+    res->fx = r[sp->out_fx];
+    res->fy = r[sp->out_fy];
+    res->mz = r[sp->out_mz];
+    /* the adhesion share is not among the paper's outputs: the host forms it from the
+     * processors' integer counts */
+    res->adhesion = area > 0 ? adhered / area : 0.0;
+}
+
+/* Fig. 15: CPU0 computes the contacts' size data one after another; the dual-port memory
+ * holds one contact's, so CPU0's write of contact k + 1 waits until the FASTSIM part has
+ * taken contact k. The FASTSIM part takes a contact when its data is there and it is free.
+ * CPU0 sums a contact's row forces as soon as they are back and it is not busy, before
+ * starting another Hertz. Returns when the last summation ends. */
+static double pipelined(double H, double F, double S, size_t K)
+{
+    double cpu = 0, f_start = 0, f_end = 0, first_pending_end = 0, end = 0;
+    size_t hertz = 0, summed = 0;
+    double *ends = malloc(K * sizeof *ends);
+    if (!ends)
+        return -1;
+    while (summed < K) {
+        first_pending_end = summed < hertz ? ends[summed] : 0;
+        if (summed < hertz && first_pending_end <= cpu) {
+            cpu += S; /* a finished contact's summation */
+            end = cpu;
+            summed++;
+        } else if (hertz < K) {
+            double done = cpu + H;
+            if (hertz > 0 && done < f_start)
+                done = f_start; /* the memory still holds the previous contact */
+            f_start = done > f_end ? done : f_end;
+            f_end = f_start + F;
+            ends[hertz++] = f_end;
+            cpu = done;
+        } else {
+            cpu = first_pending_end; /* wait for the FASTSIM part */
+        }
+    }
+    free(ends);
+    return end;
+}
+
+static void fill_report(const emu *e, size_t K, wrc_fpgaemu_report *rep)
+{
+    memset(rep, 0, sizeof *rep);
+    rep->hertz_cycles = e->c_hertz.cycles;
+    rep->fastsim_cycles = e->c_row.cycles;
+    rep->sum_cycles = e->c_sum.cycles;
+    rep->contacts = K;
+    rep->serial_cycles = (double)K * (rep->hertz_cycles + rep->fastsim_cycles + rep->sum_cycles);
+    rep->pipelined_cycles = pipelined(rep->hertz_cycles, rep->fastsim_cycles, rep->sum_cycles, K);
+    rep->processors = e->cfg.processors;
+    rep->rows_per_processor = e->rows_per;
+    double stalls = 0, total = 0;
+    for (int p = 0; p < e->cfg.processors; p++) {
+        rep->processor[p] = e->c_row.proc[p];
+        stalls += rep->processor[p].stall_token + rep->processor[p].stall_result;
+        total += rep->processor[p].busy + rep->processor[p].stall_token + rep->processor[p].stall_result;
+    }
+    rep->stall_fraction = total > 0 ? stalls / total : 0;
+    for (int t = 0; t < WRC_FPU_TYPES; t++) {
+        rep->ops[0][t] = e->o_hertz.ops[t];
+        rep->ops[1][t] = e->o_row.ops[t] * e->n0;
+        rep->ops[2][t] = e->o_sum.ops[t];
+    }
+    rep->clock_hz = e->cfg.clock_hz;
+    rep->latency_s = rep->pipelined_cycles / e->cfg.clock_hz;
+}
+
+static wrc_config emu_cfg(int m0, int n0, wrc_bound bound)
+{
+    wrc_config cfg;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.grid_x = m0;
+    cfg.grid_y = n0;
+    cfg.bound = bound;
+    cfg.pressure_sum = wrc__pressure_sum(m0, n0, bound);
+    return cfg;
+}
+
+wrc_status wrc_fpgaemu_run(const wrc_fpgaemu_config *config, int grid_x, int grid_y,
+                           wrc_bound bound, const wrc_contact *contacts, size_t n,
+                           wrc_fpgaemu_report *report, wrc_result *results, wrc_error *err)
+{
+    if (!report || (n && !contacts))
+        return wrc__fail(err, WRC_NULL_POINTER, report ? "contacts" : "report", NAN,
+                         "wrc_fpgaemu_run: a pointer argument is NULL");
+    if (n == 0)
+        return wrc__fail(err, WRC_EMPTY_BATCH, "n", 0.0, "wrc_fpgaemu_run: no contacts");
+    if (grid_x < 2 || grid_y < 1 || grid_x > WRC_GRID_MAX || grid_y > WRC_GRID_MAX)
+        return wrc__fail(err, WRC_INVALID_ARGUMENT, "grid", NAN,
+                         "the grid takes 2 to %d cells a row and 1 to %d rows", WRC_GRID_MAX,
+                         WRC_GRID_MAX);
+    if (bound != WRC_BOUND_ELLIPTIC && bound != WRC_BOUND_PARABOLIC)
+        return wrc__fail(err, WRC_INVALID_ARGUMENT, "bound", (double)bound, "bound = %d is not a wrc_bound", (int)bound);
+    wrc_config cfg = emu_cfg(grid_x, grid_y, bound);
+    for (size_t k = 0; k < n; k++) {
+        wrc_status s = wrc__validate_contact(&cfg, &contacts[k], k, err);
+        if (s)
+            return s;
+    }
+    emu *e;
+    wrc_status s = emu_build(config, grid_x, grid_y, bound, &e, err);
+    if (s)
+        return s;
+    if (results)
+        for (size_t k = 0; k < n; k++)
+            emu_contact(e, &contacts[k], &results[k]);
+    fill_report(e, n, report);
+    emu_free(e);
+    return WRC_OK;
+}
+
+wrc_status wrc_fpgaemu_tasks(const wrc_fpgaemu_config *config, const int *types, const int *a,
+                             const int *b, int n, int combined, int *order, double *cycles,
+                             wrc_fpgaemu_processor *per_processor)
+{
+    if (!config || !types || !a || !b || !order)
+        return WRC_NULL_POINTER;
+    if (n < 1 || combined < 1 || combined > WRC_GRID_MAX)
+        return WRC_INVALID_ARGUMENT;
+    wrc_status s = check_config(config, config->processors, NULL);
+    if (s)
+        return s;
+    int(*deps)[2] = malloc((size_t)n * sizeof *deps);
+    task_order o = {n, malloc((size_t)n * sizeof(int)), order, {0}};
+    run_cost *cost = malloc(sizeof *cost);
+    s = deps && o.type && cost ? WRC_OK : WRC_OUT_OF_MEMORY;
+    for (int i = 0; !s && i < n; i++) {
+        if (types[i] < 0 || types[i] >= WRC_FPU_TYPES || a[i] >= i || b[i] >= i)
+            s = WRC_INVALID_ARGUMENT;
+        else {
+            deps[i][0] = a[i];
+            deps[i][1] = b[i];
+            o.type[i] = types[i];
+        }
+    }
+    if (!s && !schedule_tasks(config, n, types, (const int(*)[2])deps, combined, order))
+        s = WRC_OUT_OF_MEMORY;
+    if (!s && (cycles || per_processor)) {
+        time_shared(config, &o, config->processors, combined, cost);
+        if (cost->cycles < 0)
+            s = WRC_OUT_OF_MEMORY;
+        else {
+            if (cycles)
+                *cycles = cost->cycles;
+            if (per_processor)
+                memcpy(per_processor, cost->proc, (size_t)config->processors * sizeof *per_processor);
+        }
+    }
+    free(deps);
+    free(o.type);
+    free(cost);
+    return s;
+}
+
+/* ---- the backend ------------------------------------------------------------------------ */
+
+/* "processors=5,fpus=1:2:2:2,private" from wrc_options.device; processors default to the
+ * largest divisor of n0 not above 5. */
+static wrc_status parse_device(const char *s, int n0, wrc_fpgaemu_config *c, wrc_error *err)
+{
+    wrc_fpgaemu_config_init(c);
+    c->processors = 0;
+    while (s && *s) {
+        int np, f[4], used = 0;
+        if (sscanf(s, "processors=%d%n", &np, &used) == 1 && used > 0) {
+            c->processors = np;
+        } else if (sscanf(s, "fpus=%d:%d:%d:%d%n", &f[0], &f[1], &f[2], &f[3], &used) == 4 && used > 0) {
+            memcpy(c->fpus, f, sizeof f);
+        } else if (strncmp(s, "private", 7) == 0) {
+            c->private_fpus = 1;
+            used = 7;
+        } else {
+            return wrc__fail(err, WRC_INVALID_ARGUMENT, "options.device", NAN,
+                             "fpgaemu device \"%s\": use processors=N,fpus=A:M:D:S,private", s);
+        }
+        s += used;
+        if (*s == ',')
+            s++;
+        else if (*s)
+            return wrc__fail(err, WRC_INVALID_ARGUMENT, "options.device", NAN,
+                             "fpgaemu device: expected ',' at \"%s\"", s);
+    }
+    if (c->processors == 0)
+        for (int p = 5; p >= 1; p--)
+            if (n0 % p == 0) {
+                c->processors = p;
+                break;
+            }
+    return WRC_OK;
+}
+
+static wrc_status emu_create(const wrc_config *cfg, void **state, wrc_error *err)
+{
+    if (cfg->hertz_mode == WRC_HERTZ_EXACT)
+        return wrc__fail(err, WRC_UNSUPPORTED, "options.hertz_mode", 1.0,
+                         "fpgaemu tabulates Hertz, as the FPGA does: use WRC_HERTZ_TABLE");
+    if (cfg->form == WRC_FASTSIM_ORIGINAL)
+        return wrc__fail(err, WRC_UNSUPPORTED, "options.form", 1.0,
+                         "fpgaemu runs the restructured form, as the FPGA does");
+    wrc_fpgaemu_config c;
+    wrc_status s = parse_device(cfg->device, cfg->grid_y, &c, err);
+    if (s)
+        return s;
+    emu *e;
+    if ((s = emu_build(&c, cfg->grid_x, cfg->grid_y, cfg->bound, &e, err)))
+        return s;
+    *state = e;
+    return WRC_OK;
+}
+
+static void emu_destroy(void *state)
+{
+    emu_free(state);
+}
+
+static wrc_status emu_solve(void *state, const wrc_config *cfg, const wrc_contact *contacts,
+                            size_t n, wrc_result *results, const wrc_cells *cells, wrc_error *err)
+{
+    (void)cfg;
+    if (cells && (cells->px || cells->py || cells->slip))
+        return wrc__fail(err, WRC_UNSUPPORTED, "cells", NAN,
+                         "fpgaemu gives no per-cell output: use serial for plots");
+    for (size_t k = 0; k < n; k++)
+        emu_contact(state, &contacts[k], &results[k]);
+    return WRC_OK;
+}
+
+static const char *emu_device(void *state)
+{
+    return ((emu *)state)->device;
+}
+
+const wrc_backend_ops wrc__fpgaemu_backend = {
+    .name = "fpgaemu",
+    .description = "the paper's FPGA, emulated: single precision, cycles counted (wrc emu)",
+    .probe = NULL,
+    .create = emu_create,
+    .destroy = emu_destroy,
+    .solve = emu_solve,
+    .device = emu_device,
+};
