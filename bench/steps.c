@@ -18,6 +18,26 @@ static const struct {
     {"FPGA, 6 Nios II at 60 MHz", 1.25e-3},
 };
 
+/* The FPGA design as fpgaemu models it: the 4 contacts pipelined, on the paper's pool and
+ * on its larger one (section 5). */
+static void print_emulated_fpga(const wrc_contact *c, double serial_4_10)
+{
+    static const int pools[2][4] = {{1, 2, 2, 2}, {2, 3, 4, 2}};
+    for (int k = 0; k < 2; k++) {
+        wrc_fpgaemu_config cfg;
+        wrc_fpgaemu_config_init(&cfg);
+        memcpy(cfg.fpus, pools[k], sizeof cfg.fpus);
+        wrc_fpgaemu_report rep;
+        if (wrc_fpgaemu_run(&cfg, 10, 10, WRC_BOUND_ELLIPTIC, c, 4, &rep, NULL, NULL) != WRC_OK)
+            continue;
+        char name[64];
+        snprintf(name, sizeof name, "fpgaemu model, pool %d/%d/%d/%d", pools[k][0], pools[k][1],
+                 pools[k][2], pools[k][3]);
+        printf("  %-30s %8.3f ms per step: %10.0f x slower than serial here\n", name,
+               rep.latency_s * 1e3, rep.latency_s / serial_4_10);
+    }
+}
+
 int bench_steps(const bench_args *a)
 {
     static const int grids_full[] = {10, 20, 50}, grids_quick[] = {10};
@@ -112,6 +132,7 @@ int bench_steps(const bench_args *a)
         for (size_t i = 0; i < sizeof paper / sizeof paper[0]; i++)
             printf("  %-30s %8.3f ms per step: %10.0f x slower than serial here\n", paper[i].name,
                    paper[i].seconds_per_4 * 1e3, paper[i].seconds_per_4 / serial_4_10);
+        print_emulated_fpga(c, serial_4_10);
     }
     if (a->svg && n_series) {
         svg_panel p = {"Time per simulation step, 10x10 grid", "contacts per step",

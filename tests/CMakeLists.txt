@@ -43,6 +43,12 @@ if(NOT WRC_SANITIZE)
   set_tests_properties(test_noalloc PROPERTIES LABELS core)
 endif()
 
+if(WRC_WITH_FPGAEMU)
+  wrc_test(test_fpgaemu)
+  add_test(NAME test_fpgaemu COMMAND test_fpgaemu)
+  set_tests_properties(test_fpgaemu PROPERTIES LABELS fpgaemu)
+endif()
+
 wrc_test(test_opencl)
 add_test(NAME test_opencl COMMAND test_opencl)
 set_tests_properties(test_opencl PROPERTIES SKIP_RETURN_CODE 77 LABELS opencl)

@@ -37,7 +37,7 @@ expect_ok() {
 }
 
 steel="--load 82000 --young 2.0992e11 --poisson 0.28"
-for cmd in backends hertz solve; do expect_ok "usage: wrc $cmd" $cmd --help; done
+for cmd in backends hertz solve sim replay emu; do expect_ok "usage: wrc $cmd" $cmd --help; done
 expect_ok "usage: wrc" --help
 expect_ok '"name": "serial", "compiled": true, "available": true' backends --json
 expect_ok '"a": 0.0080000' hertz $steel --curvatures 0.8464,2.406 --hertz exact --json
@@ -70,6 +70,17 @@ if paste -d, <(tail -n +2 "$work/c0.csv" | cut -d, -f4) <(tail -n +2 "$work/sim/
 expect_ok "relative error of Fx: max 0;" replay "$work/sim/trace.csv" --backend serial
 expect_ok "relative error of Fx" replay "$work/sim/trace.csv" --backend serial --precision float --contacts 2
 expect_ok "ERRI alignment" sim --help
+# the FPGA emulation: every documented JSON key, the options, the backend with its device
+emu_json=$("$wrc" emu --json --contacts 2)
+for key in hertz_cycles fastsim_cycles sum_cycles serial_cycles pipelined_cycles stall_fraction \
+    busy stall_token stall_result ops clock_hz latency_s; do
+    if grep -q "\"$key\"" <<<"$emu_json"; then ok; else bad "wrc emu --json lacks $key"; fi
+done
+expect_ok "pool 2/3/4/2" emu --fpus 2,3,4,2 --processors 2 --grid 10x20
+expect_ok "private sets" emu --private --processors 10
+expect_ok '"processors": 1' emu --grid 7x7 --json
+expect_ok "Fx = " solve $steel --friction 0.3 --radii 0.46,inf,0.3 --creepage 1e-3,1e-3,0.1 \
+    --backend fpgaemu --device processors=2
 expect_ok "real-time factor" sim --track straight --irregularity low --duration 0.2 --quiet --speed 25
 
 # bad flags and values
@@ -92,6 +103,11 @@ expect_fail "WRC_INVALID_ARGUMENT: contacts\[0\].load" solve --load -5 --young 2
     --friction 0.3 --curvatures 1,2 --creepage 0,0,0
 expect_fail "WRC_INVALID_ARGUMENT: poisson" hertz --load 5 --young 2e11 --poisson 0.7 --curvatures 1,2
 expect_fail "WRC_UNKNOWN_BACKEND" solve $steel --friction 0.3 --curvatures 1,2 --creepage 0,0,0 --backend warp
+expect_fail "processors = 3 must divide the 10 rows" emu --processors 3
+expect_fail "--fpus" emu --fpus 1,2,2
+expect_fail "1 to 16 FPUs" emu --fpus 0,2,2,2
+expect_fail "fpgaemu device" solve $steel --friction 0.3 --curvatures 1,2 --creepage 0,0,0 \
+    --backend fpgaemu --device turbo
 printf 'xi,N\nx,82000\n' >"$work/bad.csv"
 expect_fail "column 'xi': 'x' is not a number" solve --input "$work/bad.csv" --output "$work/o.csv" $steel --friction 0.3 --curvatures 1,2
 
