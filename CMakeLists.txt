@@ -15,7 +15,6 @@ option(WRC_WERROR "Treat warnings as errors" OFF)
 set(WRC_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 set(WRC_WITH_OPENMP AUTO CACHE STRING "OpenMP backend: ON, OFF or AUTO")
 set(WRC_WITH_OPENCL AUTO CACHE STRING "OpenCL backend: ON, OFF or AUTO")
-option(WRC_WITH_FPGAEMU "FPGA emulation backend" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -104,10 +103,8 @@ if(NOT WRC_WITH_OPENCL STREQUAL "OFF")
   endif()
 endif()
 
-if(WRC_WITH_FPGAEMU)
-  list(APPEND WRC_SOURCES src/fpgaemu/fpgaemu.c src/fpgaemu/program.c src/fpgaemu/schedule.c)
-  list(APPEND WRC_DEFINITIONS WRC_HAVE_FPGAEMU)
-endif()
+# the FPGA emulation is plain C: always built, its API (wrc/fpgaemu.h) always there
+list(APPEND WRC_SOURCES src/fpgaemu/fpgaemu.c src/fpgaemu/program.c src/fpgaemu/schedule.c)
 
 add_library(wrc_objects OBJECT ${WRC_SOURCES})
 target_include_directories(wrc_objects PUBLIC

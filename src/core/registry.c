@@ -10,9 +10,7 @@ extern const wrc_backend_ops wrc__openmp_backend;
 #ifdef WRC_HAVE_OPENCL
 extern const wrc_backend_ops wrc__opencl_backend;
 #endif
-#ifdef WRC_HAVE_FPGAEMU
 extern const wrc_backend_ops wrc__fpgaemu_backend;
-#endif
 
 static const char *const backend_names[WRC_BACKEND_COUNT] = {"serial", "openmp", "opencl",
                                                              "fpgaemu"};
@@ -29,11 +27,7 @@ static const wrc_backend_ops *const backends[WRC_BACKEND_COUNT] = {
 #else
     NULL,
 #endif
-#ifdef WRC_HAVE_FPGAEMU
     &wrc__fpgaemu_backend,
-#else
-    NULL,
-#endif
 };
 
 const wrc_backend_ops *wrc__backend(wrc_backend_id id)
