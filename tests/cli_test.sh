@@ -69,6 +69,8 @@ if paste -d, <(tail -n +2 "$work/c0.csv" | cut -d, -f4) <(tail -n +2 "$work/sim/
     awk -F, '{d = $1 - $2; if (d < 0) d = -d; if (d > 1e-6 * (1 + ($2 < 0 ? -$2 : $2))) bad = 1} END {exit bad}'; then ok; else bad "solve of the trace differs from the trace"; fi
 expect_ok "relative error of Fx: max 0;" replay "$work/sim/trace.csv" --backend serial
 expect_ok "relative error of Fx" replay "$work/sim/trace.csv" --backend serial --precision float --contacts 2
+expect_ok "plot: $work/replay/new/errors.svg" replay "$work/sim/trace.csv" --backend fpgaemu \
+    --out "$work/replay/new"
 expect_ok "ERRI alignment" sim --help
 # the FPGA emulation: every documented JSON key, the options, the backend with its device
 emu_json=$("$wrc" emu --json --contacts 2)

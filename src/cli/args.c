@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 
@@ -269,4 +270,21 @@ void cli_json_string(FILE *f, const char *s)
             fputc(ch, f);
     }
     fputc('"', f);
+}
+
+int cli_make_dir(const char *cmd, const char *d)
+{
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s", d);
+    for (char *p = buf + 1; *p; p++)
+        if (*p == '/') {
+            *p = '\0';
+            if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+                break;
+            *p = '/';
+        }
+    if (mkdir(buf, 0777) == 0 || errno == EEXIST)
+        return 1;
+    fprintf(stderr, "wrc %s: --out: cannot create '%s'\n", cmd, d);
+    return 0;
 }

@@ -36,6 +36,8 @@ void cli_contact_defaults(cli_contact_args *a);
 /* The value after a flag, or NULL with a message. */
 const char *cli_value(const char *cmd, int argc, char **argv, int *i);
 
+/* mkdir -p; on failure prints a message naming cmd and returns 0. */
+int cli_make_dir(const char *cmd, const char *dir);
 int cli_unknown(const char *cmd, const char *arg); /* prints, returns CLI_USAGE */
 int cli_library_error(const char *cmd, wrc_status s, const wrc_error *e); /* CLI_FAILED */
 /* JSON string escaping for names and messages. */

@@ -175,7 +175,9 @@ int cmd_replay(int argc, char **argv)
            wrc_solver_backend(sb), t[steps / 2] * 1e6, t[(size_t)(0.99 * (double)(steps - 1))] * 1e6,
            t[steps - 1] * 1e6, 100 * t[steps / 2] / 2e-3);
     (void)worst;
-    if (out) {
+    if (out && !cli_make_dir("replay", out)) {
+        rc = CLI_FAILED;
+    } else if (out) {
         char path[1024];
         snprintf(path, sizeof path, "%s/errors.svg", out);
         const double *ys[2] = {ex, ey};
@@ -183,7 +185,7 @@ int cmd_replay(int argc, char **argv)
         svg_panel p = {"Relative error against the reference, leading left contact", "step",
                        "relative error", tt, ys, nm, 2, steps, 0, 1};
         if (!svg_write(path, &p, 1)) {
-            fprintf(stderr, "wrc replay: cannot write '%s' (does --out exist?)\n", path);
+            fprintf(stderr, "wrc replay: cannot write '%s' \n", path);
             rc = CLI_FAILED;
             goto cleanup;
         }

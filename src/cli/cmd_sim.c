@@ -143,24 +143,6 @@ static int parse(int argc, char **argv, sim_args *s, cli_contact_args *a)
     return 1;
 }
 
-/* mkdir -p */
-static int make_dir(const char *d)
-{
-    char buf[1024];
-    snprintf(buf, sizeof buf, "%s", d);
-    for (char *p = buf + 1; *p; p++)
-        if (*p == '/') {
-            *p = '\0';
-            if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-                break;
-            *p = '/';
-        }
-    if (mkdir(buf, 0777) == 0 || errno == EEXIST)
-        return 1;
-    fprintf(stderr, "wrc sim: --out: cannot create '%s'\n", d);
-    return 0;
-}
-
 int cmd_sim(int argc, char **argv)
 {
     sim_args s = {1, 0, 0, 1200, 0.15, 30, 100, 34.3, 10, 0.001, 0.2, 0, 1, NULL, NULL};
@@ -218,7 +200,7 @@ int cmd_sim(int argc, char **argv)
         goto done;
     }
     if (s.out) {
-        if (!make_dir(s.out)) {
+        if (!cli_make_dir("sim", s.out)) {
             rc = CLI_USAGE;
             goto done;
         }
