@@ -67,18 +67,26 @@ static void hlfet_orders_fig12(void **state)
 }
 
 /* Fig. 13(a): the last processor finishes at 288 cycles on the final design; (b) with one
- * FPU of each type the processors stall longer for results. */
+ * FPU of each type the processors stall longer for results. Both readings of the token
+ * cost (docs/fpgaemu.md) hold (a) within 15 %. */
 static void fig13_cycles(void **state)
 {
     (void)state;
     wrc_fpgaemu_config c = paper_config();
     int order[6];
-    double cycles, fewer;
+    double cycles, fewer, separate;
     wrc_fpgaemu_processor p[5], q[5];
+    c.token_read = c.token_pass = 2;
+    assert_int_equal(wrc_fpgaemu_tasks(&c, fig12_type, fig12_a, fig12_b, 3, 2, order, &separate,
+                                       NULL),
+                     WRC_OK);
+    c = paper_config();
     assert_int_equal(wrc_fpgaemu_tasks(&c, fig12_type, fig12_a, fig12_b, 3, 2, order, &cycles, p),
                      WRC_OK);
-    print_message("Fig. 13(a): %.0f cycles (paper 288)\n", cycles);
+    print_message("Fig. 13(a): %.0f cycles (paper 288); %.0f with a separate token cost of 2 + 2\n",
+                  cycles, separate);
     assert_close(cycles, 288, 0.15, 0);
+    assert_close(separate, 288, 0.15, 0);
     for (int t = 0; t < WRC_FPU_TYPES; t++)
         c.fpus[t] = 1;
     assert_int_equal(wrc_fpgaemu_tasks(&c, fig12_type, fig12_a, fig12_b, 3, 2, order, &fewer, q),
@@ -88,9 +96,8 @@ static void fig13_cycles(void **state)
         stall_a += p[i].stall_result + p[i].stall_token;
         stall_b += q[i].stall_result + q[i].stall_token;
         assert_true(q[i].stall_result >= p[i].stall_result);
-        /* the same tasks: the same busy cycles, 3 combined IOWR (39) + IORD (30) and a token
-         * read and pass (2 + 2) around each of the 6 accesses */
-        assert_close(p[i].busy, 3 * (39 + 30) + 6 * 4, 0, 0);
+        /* the same tasks: the same busy cycles, 3 combined IOWR (39) + IORD (30) */
+        assert_close(p[i].busy, 3 * (39 + 30), 0, 0);
         assert_close(q[i].busy, p[i].busy, 0, 0);
     }
     print_message("Fig. 13(b): %.0f cycles, stalls %.0f against %.0f\n", fewer, stall_b, stall_a);
@@ -102,6 +109,8 @@ static void cycles_are_accounted(void **state)
 {
     (void)state;
     wrc_fpgaemu_config c = paper_config();
+    c.token_read = 2; /* a separate token cost, to see it counted */
+    c.token_pass = 3;
     wrc_fpgaemu_report r = run(&c, 10, 10, 1);
     /* per processor: (add + mul + div + sqrt) / 2 combined tasks of the two rows, each an
      * IOWR (3 + 2 * 18) and an IORD (2 * 15), each with a token read and pass */
@@ -113,7 +122,7 @@ static void cycles_are_accounted(void **state)
     double last = 0, stalls = 0, total = 0;
     for (int p = 0; p < r.processors; p++) {
         const wrc_fpgaemu_processor *q = &r.processor[p];
-        assert_close(q->busy, (double)tasks * (39 + 30 + 2 * 4), 0, 0);
+        assert_close(q->busy, (double)tasks * (39 + 30 + 2 * (2 + 3)), 0, 0);
         double t = q->busy + q->stall_token + q->stall_result;
         last = t > last ? t : last;
         stalls += q->stall_token + q->stall_result;
@@ -131,6 +140,8 @@ static void cycles_are_accounted(void **state)
     other.load = 9e4;
     wrc_fpgaemu_report t;
     c.private_fpus = 0;
+    c.token_read = 2;
+    c.token_pass = 3;
     assert_int_equal(wrc_fpgaemu_run(&c, 10, 10, WRC_BOUND_ELLIPTIC, &other, 1, &t, NULL, NULL),
                      WRC_OK);
     assert_close(t.fastsim_cycles, r.fastsim_cycles, 0, 0);
@@ -159,32 +170,48 @@ static void pipelining_follows_fig15(void **state)
 }
 
 /* The paper's cycle figures that the model reproduces within 15 %, the rest printed
- * beside it (docs/fpgaemu.md explains each deviation). */
+ * beside it (docs/fpgaemu.md explains each deviation); and the other reading of the token
+ * cost, a separate 2 + 2 cycles an access, printed beside. */
 static void paper_cycle_figures(void **state)
 {
     (void)state;
-    wrc_fpgaemu_config c = paper_config();
-    wrc_fpgaemu_report r = run(&c, 10, 10, 2);
-    c.fpus[WRC_FPU_ADD] = 2;
-    c.fpus[WRC_FPU_MUL] = 3;
-    c.fpus[WRC_FPU_DIV] = 4;
-    wrc_fpgaemu_report big = run(&c, 10, 10, 2);
-    double gain = 1.0 - r.pipelined_cycles / r.serial_cycles;
-    double pool = 1.0 - big.pipelined_cycles / r.pipelined_cycles;
-    print_message("                 emulated   paper\n");
-    print_message("Hertz            %8.0f    3800\n", r.hertz_cycles);
-    print_message("FASTSIM          %8.0f   16150\n", r.fastsim_cycles);
-    print_message("summation        %8.0f     950\n", r.sum_cycles);
-    print_message("two pipelined    %8.0f   37050 (board 37500)\n", r.pipelined_cycles);
-    print_message("pipelining gain  %7.1f %%    11 %%\n", 100 * gain);
-    print_message("stalled          %7.1f %%  ~50 %%\n", 100 * r.stall_fraction);
-    print_message("larger pool      %7.1f %%    25 %% fewer\n", 100 * pool);
-    assert_close(r.sum_cycles, 950, 0.15, 0);
-    /* where the model departs, it departs the way the docs say: the paper's stated task
-     * costs alone exceed its FASTSIM total, and its FPUs keep up with the processors */
-    assert_true(r.fastsim_cycles > 16150);
-    assert_true(r.hertz_cycles < 3800);
-    assert_true(pool > 0 && pool < 0.25);
+    wrc_fpgaemu_report r[2], big[2];
+    for (int reading = 0; reading < 2; reading++) {
+        wrc_fpgaemu_config c = paper_config();
+        c.token_read = c.token_pass = reading ? 2 : 0;
+        r[reading] = run(&c, 10, 10, 2);
+        c.fpus[WRC_FPU_ADD] = 2;
+        c.fpus[WRC_FPU_MUL] = 3;
+        c.fpus[WRC_FPU_DIV] = 4;
+        big[reading] = run(&c, 10, 10, 2);
+    }
+    double gain[2], pool[2];
+    for (int k = 0; k < 2; k++) {
+        gain[k] = 1.0 - r[k].pipelined_cycles / r[k].serial_cycles;
+        pool[k] = 1.0 - big[k].pipelined_cycles / r[k].pipelined_cycles;
+    }
+    print_message("                 emulated   paper    (token 2 + 2)\n");
+    print_message("Hertz            %8.0f    3800    %8.0f\n", r[0].hertz_cycles, r[1].hertz_cycles);
+    print_message("FASTSIM          %8.0f   16150    %8.0f\n", r[0].fastsim_cycles, r[1].fastsim_cycles);
+    print_message("summation        %8.0f     950    %8.0f\n", r[0].sum_cycles, r[1].sum_cycles);
+    print_message("two pipelined    %8.0f   37050    %8.0f   (board 37500)\n", r[0].pipelined_cycles,
+                  r[1].pipelined_cycles);
+    print_message("pipelining gain  %7.1f %%    11 %%   %7.1f %%\n", 100 * gain[0], 100 * gain[1]);
+    print_message("stalled          %7.1f %%  ~50 %%   %7.1f %%\n", 100 * r[0].stall_fraction,
+                  100 * r[1].stall_fraction);
+    print_message("larger pool      %7.1f %%    25 %%   %7.1f %%   fewer cycles\n", 100 * pool[0],
+                  100 * pool[1]);
+    assert_close(r[0].sum_cycles, 950, 0.15, 0);
+    assert_close(r[0].fastsim_cycles, 16150, 0.15, 0);
+    assert_close(r[0].pipelined_cycles, 37050, 0.15, 0);
+    assert_close(r[0].pipelined_cycles, 37500, 0.15, 0);
+    /* where the model departs, it departs the way the docs say: a shorter Hertz part (the
+     * Nios II's integer work is not costed), hence less to gain from pipelining, and FPUs
+     * that keep up with the processors at the paper's latencies */
+    assert_true(r[0].hertz_cycles < 0.85 * 3800);
+    assert_true(gain[0] < 0.11 && gain[0] > 0.05);
+    assert_true(r[0].stall_fraction < 0.25);
+    assert_true(pool[0] > 0 && pool[0] < 0.25);
 }
 
 /* Operation counts per contact beside Table 1 (Hertz 31/26/13/1, FASTSIM
@@ -306,7 +333,7 @@ static void amdahl_on_the_emulated_machine(void **state)
     double t1 = one.serial_cycles;
     double H = (one.hertz_cycles + one.sum_cycles) / t1, F = one.fastsim_cycles / t1;
     print_message("H = %.2f %%, F = %.2f %%\n", 100 * H, 100 * F);
-    double last_shared = 0;
+    double last_short = -1;
     for (int i = 0; i < 4; i++) {
         c.processors = np[i];
         c.private_fpus = 1;
@@ -320,9 +347,10 @@ static void amdahl_on_the_emulated_machine(void **state)
                       "(%.0f %% short)\n",
                       np[i], p.speedup, emulated, shared, 100 * (1 - shared / p.speedup));
         assert_close(emulated, p.speedup, 0.10, 0);
-        assert_true(shared <= emulated * (1 + 1e-12));
-        assert_true(shared >= last_shared); /* more processors never slower here */
-        last_shared = shared;
+        /* the pool's shortfall against eq. (21) grows with the processors sharing it */
+        double short_of = 1 - shared / p.speedup;
+        assert_true(i == 0 || short_of > last_short);
+        last_short = short_of;
     }
 }
 

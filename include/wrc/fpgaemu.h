@@ -28,7 +28,8 @@ typedef struct wrc_fpgaemu_config {
     int iowr_base, iowr_per_set;     /* IOWR of c operand sets: base + c * per_set (3, 18) */
     int iord_per_result;             /* IORD of c results: c * this (15) */
     int buffer_cycles;               /* per operand set or result through a FIFO (1) */
-    int token_read, token_pass;      /* cycles to read a token from / pass it to a FIFO (2, 2) */
+    int token_read, token_pass;      /* cycles to read a token from / pass it to a FIFO beyond
+                                        the IOWR and IORD costs (0, 0: included in 39 / 30) */
     int compensator[WRC_FPU_TYPES];  /* the hybrid DAG's tc: add 1, mul 2, div 4, sqrt 3 */
     double clock_hz;                 /* 60e6 */
 } wrc_fpgaemu_config;

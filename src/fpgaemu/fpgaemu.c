@@ -30,10 +30,13 @@ void wrc_fpgaemu_config_init(wrc_fpgaemu_config *c)
     c->iowr_per_set = 18;
     c->iord_per_result = 15;
     c->buffer_cycles = 1;
-    /* not in the paper: one Avalon read of the token FIFO and one write, each about as
-     * long as the paper's per-operand share of an IOWR net of its preparation; 2 cycles */
-    c->token_read = 2;
-    c->token_pass = 2;
+    /* The paper gives no separate token cost: its combined IOWR (39) and IORD (30) are the
+     * task times of the token-ring FASTSIM part "if the processor doesn't stall", so they
+     * are read as including the token read and pass of the access. A separate cost (one
+     * Avalon read and write of the token FIFO, 2 + 2 cycles, say) is the other reading;
+     * docs/fpgaemu.md shows both. */
+    c->token_read = 0;
+    c->token_pass = 0;
     c->clock_hz = 60e6;
 }
 
