@@ -90,6 +90,10 @@ int bench_steps(const bench_args *a)
             }
             for (size_t k = 0; k < n_sizes; k++) {
                 size_t n = sizes[k];
+                /* the emulator interprets the FPGA's programs (about 6 us a 10x10 contact):
+                 * its throughput is plain from batches up to 1024 */
+                if (strcmp(info.name, "fpgaemu") == 0 && n > 1024)
+                    break;
                 bench_timing t;
                 if (!bench_time_solve(s, c, n, r, a->seconds, a->quick ? 3 : 10, &t)) {
                     fprintf(stderr, "bench: %s: %s\n", info.name, wrc_solver_last_error(s)->message);
