@@ -41,15 +41,16 @@ extern const double wrc__cos_theta_kalker_limit;
 void wrc__hertz_table_cos(double cos_theta, double *m, double *n, double *r_approach);
 
 /* ---- Kalker ----------------------------------------------------------------------------- */
-/* Interpolation without range checks; a_over_b is clamped to the table. */
-void wrc__kalker_lookup(double a_over_b, double poisson, wrc_creep_coefficients *out);
+/* Interpolation at the semi-axes a, b (or a/b, 1) without range checks; a/b is clamped to
+ * the table. */
+void wrc__kalker_lookup(double a, double b, double poisson, wrc_creep_coefficients *out);
 /* The same, keeping the table's rows at the last nu: the same bits, fewer divisions. */
 typedef struct wrc_kalker_cache {
     int valid;
     double poisson;
     double rows[2][10][3];
 } wrc_kalker_cache;
-void wrc__kalker_cached(wrc_kalker_cache *cache, double a_over_b, double poisson,
+void wrc__kalker_cached(wrc_kalker_cache *cache, double a, double b, double poisson,
                         wrc_creep_coefficients *out);
 /* The reciprocals of Kalker's table, [branch][row][9] as kalker_table.h (for devices). */
 const double *wrc__kalker_inverse_table(void);

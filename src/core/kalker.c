@@ -7,15 +7,16 @@
 #include "internal.h"
 #include "kalker_table.h"
 
-/* The branch, row and weight of a/b: between rows i and i + 1 with weight w. */
-static void locate(double a_over_b, int *branch, int *i, double *w)
+/* The branch, row and weight of a/b: between rows i and i + 1 with weight w. Taking a and
+ * b apart makes g one division (a / b, or b / a) where the semi-axes are at hand. */
+static void locate(double a, double b, int *branch, int *i, double *w)
 {
-    double g = a_over_b <= 1.0 ? a_over_b : 1.0 / a_over_b;
+    double a_over_b = a / b, g = a <= b ? a_over_b : b / a;
     double u = g * 10.0 - 1.0;
     int k = (int)floor(u);
     k = k < 0 ? 0 : k > 8 ? 8 : k;
     double wk = u - k;
-    *branch = a_over_b > 1.0;
+    *branch = a > b;
     *i = k;
     *w = wk < 0.0 ? 0.0 : wk > 1.0 ? 1.0 : wk;
 }
@@ -44,32 +45,32 @@ static void lerp(const double lo[3], const double hi[3], double w, wrc_creep_coe
     out->c23 = w == 0.0 ? lo[2] : lo[2] + w * (hi[2] - lo[2]);
 }
 
-void wrc__kalker_lookup(double a_over_b, double poisson, wrc_creep_coefficients *out)
+void wrc__kalker_lookup(double a, double b, double poisson, wrc_creep_coefficients *out)
 {
     int branch, i;
     double w, wn[3], lo[3], hi[3];
-    locate(a_over_b, &branch, &i, &w);
+    locate(a, b, &branch, &i, &w);
     nu_weights(poisson, wn);
     row_at_nu(branch, i, wn, lo);
     row_at_nu(branch, i + 1, wn, hi);
     lerp(lo, hi, w, out);
 }
 
-void wrc__kalker_cached(wrc_kalker_cache *cache, double a_over_b, double poisson,
+void wrc__kalker_cached(wrc_kalker_cache *cache, double a, double b, double poisson,
                         wrc_creep_coefficients *out)
 {
     if (!cache->valid || cache->poisson != poisson) {
         double wn[3];
         nu_weights(poisson, wn);
-        for (int b = 0; b < 2; b++)
+        for (int side = 0; side < 2; side++)
             for (int i = 0; i < 10; i++)
-                row_at_nu(b, i, wn, cache->rows[b][i]);
+                row_at_nu(side, i, wn, cache->rows[side][i]);
         cache->poisson = poisson;
         cache->valid = 1;
     }
     int branch, i;
     double w;
-    locate(a_over_b, &branch, &i, &w);
+    locate(a, b, &branch, &i, &w);
     lerp(cache->rows[branch][i], cache->rows[branch][i + 1], w, out);
 }
 
@@ -91,7 +92,7 @@ wrc_status wrc_kalker_coefficients(double a_over_b, double poisson, wrc_creep_co
                          "a_over_b = %g lies outside Kalker's table [%g, %g]; the library does "
                          "not extrapolate",
                          a_over_b, WRC_KALKER_MIN_RATIO, WRC_KALKER_MAX_RATIO);
-    wrc__kalker_lookup(a_over_b, poisson, out);
+    wrc__kalker_lookup(a_over_b, 1.0, poisson, out);
     return WRC_OK;
 }
 

@@ -224,9 +224,9 @@ void wrc__prepare(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
     double G = c->shear > 0.0 ? c->shear : c->young / (2.0 * (1.0 + c->poisson));
     wrc_creep_coefficients k;
     if (cache)
-        wrc__kalker_cached(cache, a / b, c->poisson, &k);
+        wrc__kalker_cached(cache, a, b, c->poisson, &k);
     else
-        wrc__kalker_lookup(a / b, c->poisson, &k);
+        wrc__kalker_lookup(a, b, c->poisson, &k);
     /* Flexibilities, eq. (16)-(18), folded into the slips: c / L. */
     double inv_a = 1.0 / a;
     p->a = a;

@@ -158,7 +158,7 @@ static void emu_contact(emu *e, const wrc_contact *c, wrc_result *res)
     /* the host writes Kalker's rows at this nu into the table memory */
     if (!e->kalker.valid || e->kalker.poisson != c->poisson) {
         wrc_creep_coefficients k;
-        wrc__kalker_cached(&e->kalker, 1.0, c->poisson, &k);
+        wrc__kalker_cached(&e->kalker, 1.0, 1.0, c->poisson, &k);
         for (int b = 0; b < 2; b++)
             for (int i = 0; i < 10; i++)
                 for (int q = 0; q < 3; q++)
