@@ -372,6 +372,11 @@ static void bad_configurations(void **state)
                      WRC_INVALID_ARGUMENT);
     assert_string_equal(e.field, "fpus");
     c = paper_config();
+    c.buffer_cycles = 10; /* longer than an IORD's read */
+    assert_int_equal(wrc_fpgaemu_run(&c, 10, 10, WRC_BOUND_ELLIPTIC, &k, 1, &r, &res, &e),
+                     WRC_INVALID_ARGUMENT);
+    assert_string_equal(e.field, "buffer_cycles");
+    c = paper_config();
     c.struct_size = 0;
     assert_int_equal(wrc_fpgaemu_run(&c, 10, 10, WRC_BOUND_ELLIPTIC, &k, 1, &r, &res, &e),
                      WRC_INVALID_ARGUMENT);

@@ -64,6 +64,11 @@ static wrc_status check_config(const wrc_fpgaemu_config *c, int n0, wrc_error *e
         return wrc__fail(err, WRC_INVALID_ARGUMENT, "costs", NAN,
                          "processor costs must be non-negative (IOWR and IORD at least one "
                          "cycle a set) and the clock positive");
+    if (c->iowr_per_set < 2 * c->buffer_cycles || c->iord_per_result < c->buffer_cycles)
+        return wrc__fail(err, WRC_INVALID_ARGUMENT, "buffer_cycles", (double)c->buffer_cycles,
+                         "an IOWR set (%d cycles) must hold its two operand writes and an IORD "
+                         "(%d) its read, %d cycles each",
+                         c->iowr_per_set, c->iord_per_result, c->buffer_cycles);
     return WRC_OK;
 }
 

@@ -6,18 +6,18 @@
  * tc_div = 4); its level is the heaviest path from it to an exit. HLFET takes, among the
  * nodes whose parents are all placed, the one of highest level (the lower index on a tie).
  *
- * Timing (all in cycles): an IOWR of c operand sets costs iowr_base + c iowr_per_set, set
- * k leaving the processor at its share of that time; an IORD of c results costs c
- * iord_per_result, and waits (stall for result) until each result is in the FPU's result
- * FIFO. An FPU takes a set buffer_cycles after it is written; its result is ready
- * latency_initial after it starts, but no sooner than latency_subsequent after its
- * previous result (the 3-stage pipeline's issue rate); the result FIFO adds
- * buffer_cycles. Sets of a combined task go to the duplicates of the type in turn. On the
- * shared pool a processor must hold the type's token for each IOWR and IORD: it reads the
- * token (token_read), waits if it has not arrived (stall for token), and passes it on
- * (token_pass, plus buffer_cycles through the token FIFO) to the next processor of the
- * ring. All processors issue the same order, so the token of a type visits them in ring
- * order, task after task, starting at CPU1. */
+ * Timing (all in cycles): an IOWR of c operand sets costs iowr_base + c iowr_per_set, an
+ * IORD of c results c iord_per_result; each is preparation, then the accesses at its end
+ * (two operands a set written, one result a set read, buffer_cycles each). An IORD waits
+ * (stall for result) until each result is in the FPU's result FIFO. An FPU takes a set
+ * buffer_cycles after it is written; its result is ready latency_initial after it starts,
+ * but no sooner than latency_subsequent after its previous result (the 3-stage pipeline's
+ * issue rate); the result FIFO adds buffer_cycles. Sets of a combined task go to the
+ * duplicates of the type in turn. On the shared pool a processor must hold the type's
+ * token for the accesses: it reads the token (token_read), waits if it has not arrived
+ * (stall for token), accesses, and passes it on (token_pass, plus buffer_cycles through
+ * the token FIFO) to the next processor of the ring. All processors issue the same order,
+ * so the token of a type visits them in ring order, task after task, starting at CPU1. */
 #include "schedule.h"
 
 #include <stdlib.h>
