@@ -13,8 +13,8 @@ static void locate(double a, double b, int *branch, int *i, double *w)
 {
     double a_over_b = a / b, g = a <= b ? a_over_b : b / a;
     double u = g * 10.0 - 1.0;
-    int k = (int)floor(u);
-    k = k < 0 ? 0 : k > 8 ? 8 : k;
+    int k = u < 0.0 ? 0 : (int)u; /* g <= 1: the truncation is floor, then clamped */
+    k = k > 8 ? 8 : k;
     double wk = u - k;
     *branch = a > b;
     *i = k;
