@@ -80,6 +80,7 @@ for key in hertz_cycles fastsim_cycles sum_cycles serial_cycles pipelined_cycles
 done
 expect_ok "pool 2/3/4/2" emu --fpus 2,3,4,2 --processors 2 --grid 10x20
 expect_ok "private sets" emu --private --processors 10
+expect_ok "\"separate_rows\": true" emu --separate-rows --json
 expect_ok '"processors": 1' emu --grid 7x7 --json
 expect_ok "Fx = " solve $steel --friction 0.3 --radii 0.46,inf,0.3 --creepage 1e-3,1e-3,0.1 \
     --backend fpgaemu --device processors=2

@@ -214,6 +214,32 @@ static void paper_cycle_figures(void **state)
     assert_true(pool[0] > 0 && pool[0] < 0.25);
 }
 
+/* Section 3.2.2: combining a processor's two rows into one task stream "can reduce run
+ * time by about 20 %". Under the reading of separate token costs (2 + 2 an access) the
+ * model gives that; under ours (included in 39 and 30) the uncombined tasks are charged
+ * the Hertz part's token-less 21 and 15, and the gain is smaller (docs/fpgaemu.md). */
+static void combining_rows(void **state)
+{
+    (void)state;
+    double gain[2];
+    for (int reading = 0; reading < 2; reading++) {
+        wrc_fpgaemu_config c = paper_config();
+        c.token_read = c.token_pass = reading ? 2 : 0;
+        wrc_fpgaemu_report combined = run(&c, 10, 10, 1);
+        c.separate_rows = 1;
+        wrc_fpgaemu_report apart = run(&c, 10, 10, 1);
+        gain[reading] = 1.0 - combined.fastsim_cycles / apart.fastsim_cycles;
+        /* the same operations either way */
+        for (int t = 0; t < WRC_FPU_TYPES; t++)
+            assert_int_equal(apart.ops[1][t], combined.ops[1][t]);
+        assert_true(gain[reading] > 0);
+    }
+    print_message("combining two rows: %.1f %% fewer FASTSIM cycles (%.1f %% with token 2 + 2; "
+                  "paper about 20 %%)\n",
+                  100 * gain[0], 100 * gain[1]);
+    assert_close(gain[1], 0.20, 0.15, 0);
+}
+
 /* Operation counts per contact beside Table 1 (Hertz 31/26/13/1, FASTSIM
  * 1137/1088/251/211 at 10 x 10), and their exact dependence on the grid. */
 static void operation_counts(void **state)
@@ -426,6 +452,7 @@ int main(void)
         cmocka_unit_test(cycles_are_accounted),
         cmocka_unit_test(pipelining_follows_fig15),
         cmocka_unit_test(paper_cycle_figures),
+        cmocka_unit_test(combining_rows),
         cmocka_unit_test(operation_counts),
         cmocka_unit_test(single_precision_accuracy),
         cmocka_unit_test(amdahl_on_the_emulated_machine),

@@ -23,6 +23,8 @@ typedef struct wrc_fpgaemu_config {
     int processors;                  /* n_p, a divisor of n0 (5) */
     int fpus[WRC_FPU_TYPES];         /* the shared pool: add, mul, div, sqrt (1, 2, 2, 2) */
     int private_fpus;                /* 1: one set of 1, 1, 1, 1 per processor, no tokens */
+    int separate_rows;               /* 1: a processor runs its rows one after another in
+                                        single tasks, not combined (section 3.2.2) */
     int latency_initial[WRC_FPU_TYPES];    /* Table 2: 7, 12, 35, 33 cycles */
     int latency_subsequent[WRC_FPU_TYPES]; /* Table 2: 3, 8, 31, 29 cycles */
     int iowr_base, iowr_per_set;     /* IOWR of c operand sets: base + c * per_set (3, 18) */

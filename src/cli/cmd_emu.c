@@ -8,7 +8,7 @@ static void help(void)
 {
     printf(
         "usage: wrc emu [--processors NP] [--fpus ADD,MUL,DIV,SQRT] [--private]\n"
-        "               [--contacts K] [--grid M0xN0] [--bound elliptic|parabolic]\n"
+        "               [--separate-rows] [--contacts K] [--grid M0xN0] [--bound elliptic|parabolic]\n"
         "               [--token READ,PASS] [--clock HZ] [contact flags] [--json]\n\n"
         "Emulates the token-ring multiprocessor of the paper (section 3) on K contacts:\n"
         "CPU0 does Hertz and the final summation, NP processors share the FPU pool.\n"
@@ -16,6 +16,7 @@ static void help(void)
         "  --fpus A,M,D,S    the shared pool of adders, multipliers, dividers, square roots\n"
         "                    (1,2,2,2; the paper's larger device: 2,3,4,2)\n"
         "  --private         one private set (1,1,1,1) per processor, no token ring\n"
+        "  --separate-rows   each processor runs its rows one after another, not combined\n"
         "  --contacts K      contacts per step, pipelined (2: one wheelset)\n"
         "  --token R,P       cycles to read a token and to pass it on, beyond the IOWR and\n"
         "                    IORD costs (0,0: the paper's 39 and 30 include them)\n"
@@ -30,9 +31,11 @@ static void print_json(const wrc_fpgaemu_report *r, const wrc_fpgaemu_config *c,
 {
     static const char *const part[] = {"hertz", "fastsim", "sum"};
     printf("{\"grid\": [%d, %d], \"processors\": %d, \"rows_per_processor\": %d, "
-           "\"fpus\": [%d, %d, %d, %d], \"private_fpus\": %s, \"contacts\": %zu,\n",
+           "\"fpus\": [%d, %d, %d, %d], \"private_fpus\": %s, \"separate_rows\": %s, "
+           "\"token_cycles\": [%d, %d], \"contacts\": %zu,\n",
            m0, n0, r->processors, r->rows_per_processor, c->fpus[0], c->fpus[1], c->fpus[2],
-           c->fpus[3], c->private_fpus ? "true" : "false", r->contacts);
+           c->fpus[3], c->private_fpus ? "true" : "false", c->separate_rows ? "true" : "false",
+           c->token_read, c->token_pass, r->contacts);
     printf(" \"hertz_cycles\": %.0f, \"fastsim_cycles\": %.0f, \"sum_cycles\": %.0f,\n",
            r->hertz_cycles, r->fastsim_cycles, r->sum_cycles);
     printf(" \"serial_cycles\": %.0f, \"pipelined_cycles\": %.0f, \"stall_fraction\": %.4f,\n",
@@ -54,10 +57,11 @@ static void print_json(const wrc_fpgaemu_report *r, const wrc_fpgaemu_config *c,
 static void print_text(const wrc_fpgaemu_report *r, const wrc_fpgaemu_config *c, int m0, int n0,
                        const wrc_result *res)
 {
-    printf("FPGA emulation: grid %dx%d, %d FASTSIM processors (%d rows each), pool %d/%d/%d/%d%s,"
+    printf("FPGA emulation: grid %dx%d, %d FASTSIM processors (%d rows each%s), pool %d/%d/%d/%d%s,"
            " %.3g MHz\n",
-           m0, n0, r->processors, r->rows_per_processor, c->fpus[0], c->fpus[1], c->fpus[2],
-           c->fpus[3], c->private_fpus ? " (private sets)" : "", r->clock_hz / 1e6);
+           m0, n0, r->processors, r->rows_per_processor, c->separate_rows ? ", one by one" : "",
+           c->fpus[0], c->fpus[1], c->fpus[2], c->fpus[3], c->private_fpus ? " (private sets)" : "",
+           r->clock_hz / 1e6);
     printf("one contact: Hertz %.0f, FASTSIM %.0f, summation %.0f cycles\n", r->hertz_cycles,
            r->fastsim_cycles, r->sum_cycles);
     printf("%zu contacts: %.0f cycles one after another, %.0f pipelined (%.1f %% fewer): "
@@ -102,6 +106,10 @@ int cmd_emu(int argc, char **argv)
         }
         if (strcmp(flag, "--private") == 0) {
             cfg.private_fpus = 1;
+            continue;
+        }
+        if (strcmp(flag, "--separate-rows") == 0) {
+            cfg.separate_rows = 1;
             continue;
         }
         if (strcmp(flag, "--processors") == 0 || strcmp(flag, "--contacts") == 0) {

@@ -40,6 +40,27 @@ void wrc_fpgaemu_config_init(wrc_fpgaemu_config *c)
     c->clock_hz = 60e6;
 }
 
+/* The order o run `times` over, the tasks of each run numbered after the previous. */
+static int repeat_order(const task_order *o, int times, task_order *out)
+{
+    size_t n = (size_t)o->n_tasks * (size_t)times;
+    memset(out, 0, sizeof *out);
+    out->type = malloc(n * sizeof *out->type);
+    out->seq = malloc(2 * n * sizeof *out->seq);
+    if (!out->type || !out->seq) {
+        task_order_free(out);
+        return 0;
+    }
+    out->n_tasks = (int)n;
+    for (int r = 0; r < times; r++)
+        for (int i = 0; i < o->n_tasks; i++) {
+            out->type[r * o->n_tasks + i] = o->type[i];
+            out->seq[2 * r * o->n_tasks + 2 * i] = o->seq[2 * i] + 2 * r * o->n_tasks;
+            out->seq[2 * r * o->n_tasks + 2 * i + 1] = o->seq[2 * i + 1] + 2 * r * o->n_tasks;
+        }
+    return 1;
+}
+
 static wrc_status check_config(const wrc_fpgaemu_config *c, int n0, wrc_error *err)
 {
     if (!c || c->struct_size < sizeof *c)
@@ -126,14 +147,25 @@ static wrc_status emu_build(const wrc_fpgaemu_config *cfg, int m0, int n0, wrc_b
         ok &= build_hertz(&e->hertz[k], k, e->pressure_sum);
     ok = ok && build_row(&e->row, m0, n0, bound == WRC_BOUND_PARABOLIC) && build_sum(&e->sum, n0);
     /* the processors' orders and costs: CPU0's tasks single, the FASTSIM rows combined */
+    const int sets = cfg->separate_rows ? 1 : e->rows_per;
     ok = ok && schedule_program(&e->hertz[1].p, cfg, 1, &e->o_hertz) &&
-         schedule_program(&e->row.p, cfg, e->rows_per, &e->o_row) &&
+         schedule_program(&e->row.p, cfg, sets, &e->o_row) &&
          schedule_program(&e->sum.p, cfg, 1, &e->o_sum);
     if (ok) {
         time_private(cfg, &e->o_hertz, 1, &e->c_hertz);
-        time_shared(cfg, &e->o_row, cfg->processors, e->rows_per, &e->c_row);
+        if (cfg->separate_rows) {
+            /* the rows one after another: the same order, rows_per times over */
+            task_order all;
+            ok = repeat_order(&e->o_row, e->rows_per, &all);
+            if (ok) {
+                time_shared(cfg, &all, cfg->processors, 1, &e->c_row);
+                task_order_free(&all);
+            }
+        } else {
+            time_shared(cfg, &e->o_row, cfg->processors, e->rows_per, &e->c_row);
+        }
         time_private(cfg, &e->o_sum, 1, &e->c_sum);
-        ok = e->c_hertz.cycles >= 0 && e->c_row.cycles >= 0 && e->c_sum.cycles >= 0;
+        ok = ok && e->c_hertz.cycles >= 0 && e->c_row.cycles >= 0 && e->c_sum.cycles >= 0;
     }
     int regs = e->row.p.n_regs;
     for (int k = 0; k < 3; k++)
@@ -148,9 +180,9 @@ static wrc_status emu_build(const wrc_fpgaemu_config *cfg, int m0, int n0, wrc_b
     }
     for (int i = 0; i < 3 * wrc__hertz_table_count; i++)
         e->hertz_table[i] = (float)wrc__hertz_table[i / 3][i % 3];
-    snprintf(e->device, sizeof e->device, "FPGA emulation: %d processors, pool %d/%d/%d/%d%s, single",
+    snprintf(e->device, sizeof e->device, "FPGA emulation: %d processors, pool %d/%d/%d/%d%s%s, single",
              cfg->processors, cfg->fpus[0], cfg->fpus[1], cfg->fpus[2], cfg->fpus[3],
-             cfg->private_fpus ? " (private sets)" : "");
+             cfg->private_fpus ? " (private sets)" : "", cfg->separate_rows ? ", rows apart" : "");
     *out = e;
     return WRC_OK;
 }
