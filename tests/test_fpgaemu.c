@@ -16,6 +16,7 @@ static wrc_fpgaemu_config paper_config(void)
 static wrc_fpgaemu_report run(const wrc_fpgaemu_config *c, int m0, int n0, size_t k)
 {
     wrc_contact batch[8];
+    assert_true(k <= 8);
     for (size_t i = 0; i < k; i++)
         batch[i] = test_contact(1e-3, 1e-3, 0.1);
     wrc_fpgaemu_report r;

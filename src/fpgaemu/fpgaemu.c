@@ -273,17 +273,17 @@ static void emu_contact(emu *e, const wrc_contact *c, wrc_result *res)
  * holds one contact's, so CPU0's write of contact k + 1 waits until the FASTSIM part has
  * taken contact k. The FASTSIM part takes a contact when its data is there and it is free.
  * CPU0 sums a contact's row forces as soon as they are back and it is not busy, before
- * starting another Hertz. Returns when the last summation ends. */
+ * starting another Hertz. Returns when the last summation ends.
+ * At most three contacts are between their Hertz and their summation: CPU0 can finish the
+ * Hertz of k + 2 only once the FASTSIM part has taken k + 1, i.e. finished k, and then
+ * sums k before anything else; so four slots of FASTSIM end times suffice. */
 static double pipelined(double H, double F, double S, size_t K)
 {
-    double cpu = 0, f_start = 0, f_end = 0, first_pending_end = 0, end = 0;
+    double cpu = 0, f_start = 0, f_end = 0, end = 0, ends[4];
     size_t hertz = 0, summed = 0;
-    double *ends = malloc(K * sizeof *ends);
-    if (!ends)
-        return -1;
     while (summed < K) {
-        first_pending_end = summed < hertz ? ends[summed] : 0;
-        if (summed < hertz && first_pending_end <= cpu) {
+        double pending_end = summed < hertz ? ends[summed % 4] : 0;
+        if (summed < hertz && pending_end <= cpu) {
             cpu += S; /* a finished contact's summation */
             end = cpu;
             summed++;
@@ -293,13 +293,12 @@ static double pipelined(double H, double F, double S, size_t K)
                 done = f_start; /* the memory still holds the previous contact */
             f_start = done > f_end ? done : f_end;
             f_end = f_start + F;
-            ends[hertz++] = f_end;
+            ends[hertz++ % 4] = f_end;
             cpu = done;
         } else {
-            cpu = first_pending_end; /* wait for the FASTSIM part */
+            cpu = pending_end; /* wait for the FASTSIM part */
         }
     }
-    free(ends);
     return end;
 }
 
@@ -336,8 +335,7 @@ static wrc_config emu_cfg(int m0, int n0, wrc_bound bound)
     memset(&cfg, 0, sizeof cfg);
     cfg.grid_x = m0;
     cfg.grid_y = n0;
-    cfg.bound = bound;
-    cfg.pressure_sum = wrc__pressure_sum(m0, n0, bound);
+    cfg.bound = bound; /* enough for validating contacts; emu_build makes the rest */
     return cfg;
 }
 

@@ -124,12 +124,6 @@ void prog_run(const program *p, float *r, const float *const *tables)
         case OP_SELGT:
             v = r[in->c] > r[in->d] ? r[in->a] : r[in->b];
             break;
-        case OP_MAX0:
-            v = r[in->a] > 0.0f ? r[in->a] : 0.0f;
-            break;
-        case OP_ABS:
-            v = fabsf(r[in->a]);
-            break;
         case OP_FLOOR: {
             float f = floorf(r[in->a]);
             v = f < 0.0f ? 0.0f : f > (float)in->b ? (float)in->b : f;

@@ -10,8 +10,6 @@
 enum {
     OP_ADD, OP_SUB, OP_MUL, OP_DIV, OP_SQRT, /* FPU tasks */
     OP_SELGT,  /* dst = r[c] > r[d] ? r[a] : r[b] */
-    OP_MAX0,   /* dst = max(r[a], 0) */
-    OP_ABS,    /* dst = |r[a]| */
     OP_FLOOR,  /* dst = floor(r[a]) clamped to [0, b] (b an integer) */
     OP_LOAD,   /* dst = table[b][(int)r[a] * c + d] */
     OP_KROW,   /* dst = r[a] + (r[b] > 1 ? 10 : 0): Kalker's branch (a > b) */

@@ -166,10 +166,12 @@ int schedule_tasks(const wrc_fpgaemu_config *cfg, int n, const int *type, const 
     return ok;
 }
 
-/* The FPU tasks a register's value depends on, seen through the pseudo instructions. */
+/* The FPU tasks a register's value depends on, seen through the pseudo instructions. A
+ * chain of pseudo instructions (the adhesion count) can gather more than MAX_SOURCES; that
+ * is marked, and refused if an FPU task reads it, rather than losing a dependency. */
 #define MAX_SOURCES 16
 typedef struct sources {
-    int n;
+    int n, overflow;
     int t[MAX_SOURCES];
 } sources;
 
@@ -180,6 +182,8 @@ static void add_source(sources *s, int t)
             return;
     if (s->n < MAX_SOURCES)
         s->t[s->n++] = t;
+    else
+        s->overflow = 1;
 }
 
 int schedule_program(const program *p, const wrc_fpgaemu_config *cfg, int combined,
@@ -187,7 +191,6 @@ int schedule_program(const program *p, const wrc_fpgaemu_config *cfg, int combin
 {
     memset(out, 0, sizeof *out);
     sources *src = calloc((size_t)p->n_regs, sizeof *src);
-    int *task_of = malloc((size_t)p->n * sizeof *task_of);
     int n = 0;
     for (int i = 0; i < p->n; i++)
         n += prog_fpu(p->code[i].op) >= 0;
@@ -195,7 +198,7 @@ int schedule_program(const program *p, const wrc_fpgaemu_config *cfg, int combin
     int *dep = malloc(((size_t)n * 2 * MAX_SOURCES + 1) * sizeof *dep);
     out->type = malloc(((size_t)n + 1) * sizeof *out->type);
     out->seq = malloc((2 * (size_t)n + 1) * sizeof *out->seq);
-    int ok = src && task_of && start && dep && out->type && out->seq;
+    int ok = src && start && dep && out->type && out->seq;
     int t = 0, m = 0;
     for (int i = 0; ok && i < p->n; i++) {
         const prog_instr *in = &p->code[i];
@@ -204,8 +207,6 @@ int schedule_program(const program *p, const wrc_fpgaemu_config *cfg, int combin
         int regs[4], nr = 0;
         switch (in->op) {
         case OP_SQRT:
-        case OP_MAX0:
-        case OP_ABS:
         case OP_FLOOR:
         case OP_LOAD:
         case OP_CBRT0:
@@ -227,27 +228,27 @@ int schedule_program(const program *p, const wrc_fpgaemu_config *cfg, int combin
             regs[nr++] = in->a;
             regs[nr++] = in->b;
         }
-        if (fpu >= 0) {
-            start[t] = m;
-            sources s = {0, {0}};
-            for (int k = 0; k < nr; k++)
-                for (int q = 0; q < src[regs[k]].n; q++)
-                    add_source(&s, src[regs[k]].t[q]);
-            for (int q = 0; q < s.n; q++)
-                dep[m++] = s.t[q];
-            out->type[t] = fpu;
-            out->ops[fpu]++;
-            src[in->dst].n = 1;
-            src[in->dst].t[0] = t;
-            task_of[i] = t++;
-        } else {
-            sources s = {0, {0}};
-            for (int k = 0; k < nr; k++)
-                for (int q = 0; q < src[regs[k]].n; q++)
-                    add_source(&s, src[regs[k]].t[q]);
-            src[in->dst] = s;
-            task_of[i] = -1;
+        sources s = {0, 0, {0}};
+        for (int k = 0; k < nr; k++) {
+            s.overflow |= src[regs[k]].overflow;
+            for (int q = 0; q < src[regs[k]].n; q++)
+                add_source(&s, src[regs[k]].t[q]);
         }
+        if (fpu < 0) {
+            src[in->dst] = s; /* a pseudo instruction passes its sources on */
+            continue;
+        }
+        if (s.overflow) {
+            ok = 0;
+            break;
+        }
+        start[t] = m;
+        for (int q = 0; q < s.n; q++)
+            dep[m++] = s.t[q];
+        out->type[t] = fpu;
+        out->ops[fpu]++;
+        src[in->dst] = (sources){1, 0, {t}};
+        t++;
     }
     if (ok) {
         start[n] = m;
@@ -255,7 +256,6 @@ int schedule_program(const program *p, const wrc_fpgaemu_config *cfg, int combin
         ok = hlfet(cfg, n, out->type, start, dep, combined, out->seq);
     }
     free(src);
-    free(task_of);
     free(start);
     free(dep);
     if (!ok)
