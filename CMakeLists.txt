@@ -87,6 +87,10 @@ if(WRC_WITH_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86"
   list(APPEND WRC_SOURCES src/theory/fastsim2_avx2.c)
   set_source_files_properties(src/theory/fastsim2_avx2.c
     PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
+  # the preparation in AVX2 lanes keeps the scalar preparation's bits likewise
+  list(APPEND WRC_SOURCES src/core/prepare_avx2.c)
+  set_source_files_properties(src/core/prepare_avx2.c
+    PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
   list(APPEND WRC_DEFINITIONS WRC_HAVE_AVX2_KERNEL)
 endif()
 

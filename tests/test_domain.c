@@ -503,7 +503,7 @@ static void hertz_coefficients_bound_the_semi_axes(void **state)
         assert_int_equal(wrc_hertz_coefficients(theta, (wrc_hertz_mode)mode, &m, &n, &r, NULL),
                          WRC_OK);
         print_message("at a/b = 10 (%s): m = %.6f, n = %.6f\n", mode ? "exact" : "table", m, n);
-        assert_true(m <= 4.02 && n >= 0.401); /* WRC_HERTZ_M_MAX, WRC_HERTZ_N_MIN in validate.c */
+        assert_true(m <= 4.02 && n >= 0.401); /* WRC_HERTZ_M_MAX, WRC_HERTZ_N_MIN in internal.h */
         assert_int_equal(wrc_hertz_coefficients(0.5 * M_PI, (wrc_hertz_mode)mode, &m, &n, &r, NULL),
                          WRC_OK);
         assert_true(m <= 4.02 && n >= 0.401);

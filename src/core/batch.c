@@ -191,8 +191,8 @@ static void fastsim2_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_c
         const size_t n0 = (size_t)cfg->grid_y;
         for (size_t base = 0; base < n; base += ws->chunk) {
             size_t count = n - base < ws->chunk ? n - base : ws->chunk;
-            for (size_t k = 0; k < count; k++)
-                wrc__prepare(cfg, &contacts[base + k], &ws->prep[k], &ws->kalker);
+            wrc__prepare_validated(cfg, &contacts[base], count, ws->checked, ws->prep,
+                                   &ws->kalker);
             cfg->fastsim2_rows(cfg, &m->tables, ws->prep, 0, count * n0, ws->rows);
             for (size_t k = 0; k < count; k++)
                 wrc__finish_rows(cfg, &ws->prep[k], &ws->rows[k * n0], (int)n0,
@@ -263,11 +263,9 @@ static void fast_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_conta
         cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
     for (size_t base = 0; base < n; base += ws->chunk) {
         size_t count = n - base < ws->chunk ? n - base : ws->chunk;
-        if (base >= prepared) { /* validated before: its checks' values again */
-            for (size_t k = 0; k < count; k++)
-                (void)wrc__contact_checked(&contacts[base + k], &ws->checked[k]);
-            wrc__prepare_many(cfg, &contacts[base], ws->checked, count, ws->prep, &ws->kalker);
-        }
+        if (base >= prepared) /* validated before: its checks' values again */
+            wrc__prepare_validated(cfg, &contacts[base], count, ws->checked, ws->prep,
+                                   &ws->kalker);
         whole(cfg, ws->prep, count, &results[base], ws->scratch);
     }
 }
@@ -300,25 +298,45 @@ wrc_status wrc__solve_batch(const wrc_config *cfg, wrc_workspace *ws,
     return WRC_OK;
 }
 
+/* Every contact checked before anything is written, so a failure leaves no half batch;
+ * the first `held` prepared into ws->prep from what their checks computed (in lanes, with
+ * the checks; else after them, from their records). */
+static wrc_status validate_prepare_first(const wrc_config *cfg, wrc_workspace *ws,
+                                         const wrc_contact *contacts, size_t n, size_t held,
+                                         wrc_error *err)
+{
+    const int lanes = wrc__prepare_in_lanes(cfg);
+    for (size_t k = 0; k < n; k++) {
+        k = lanes ? wrc__check_prepare(cfg, contacts, k, n, held, ws->prep, &ws->kalker)
+                  : wrc__first_refused(contacts, k, n, ws->checked, held);
+        if (k == n)
+            break;
+        wrc_status s = wrc__validate_contact_detailed(cfg, &contacts[k], k, err);
+        if (s)
+            return s;
+        /* else a contact the fast test refuses and the checks accept */
+        if (lanes && k < held)
+            wrc__prepare(cfg, &contacts[k], &ws->prep[k], &ws->kalker);
+    }
+    if (!lanes)
+        wrc__prepare_many(cfg, contacts, ws->checked, held, ws->prep, &ws->kalker);
+    return WRC_OK;
+}
+
 wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
                                    const wrc_contact *contacts, size_t n, wrc_result *results,
                                    const wrc_cells *cells, wrc_error *err)
 {
     wrc_rows_fn rows = fast_rows(cfg, cells);
     const size_t held = rows ? (n < ws->chunk ? n : ws->chunk) : 0;
-    /* every contact checked before anything is written, so a failure leaves no half batch;
-     * the first chunk prepared from what its checks computed */
-    for (size_t k = 0; (k = wrc__first_refused(contacts, k, n, ws->checked, held)) < n; k++) {
-        wrc_status s = wrc__validate_contact_detailed(cfg, &contacts[k], k, err);
-        if (s)
-            return s; /* else a contact the fast test refuses and the checks accept */
-    }
+    wrc_status s = validate_prepare_first(cfg, ws, contacts, n, held, err);
+    if (s)
+        return s;
     if (rows) {
-        wrc__prepare_many(cfg, contacts, ws->checked, held, ws->prep, &ws->kalker);
         fast_batch(cfg, ws, contacts, n, results, held);
         return WRC_OK;
     }
-    wrc_status s = wrc__solve_batch(cfg, ws, contacts, n, 0, results, cells);
+    s = wrc__solve_batch(cfg, ws, contacts, n, 0, results, cells);
     if (s) { /* the exact theory did not converge on a contact: the batch is spoilt whole */
         wrc__spoil_batch(cfg, n, results, cells);
         *err = ws->error;

@@ -18,6 +18,22 @@
  * term is below 1e-19 y). Outside [2^-1000, 2^1000] (y^3 could leave the normal range)
  * and for 0, negatives, infinities and NaN: libm's cbrt. */
 static inline double wrc__cbrt_given_inverse(double x, double inv_x);
+
+/* Its constants, shared with the preparation's lanes (prepare_avx2.c), which must give the
+ * same bits: the polynomial's coefficients, cbrt(2) and cbrt(4), the series' terms. */
+#define WRC_CBRT_P0 1.1447129481629714
+#define WRC_CBRT_P1 0.127190822812266
+#define WRC_CBRT_P2 (-0.014109073670682443)
+#define WRC_CBRT_P3 0.0026107903428057204
+#define WRC_CBRT_P4 (-0.000641948171379821)
+#define WRC_CBRT_P5 0.00015852979140706935
+#define WRC_CBRT_2 1.2599210498948731648
+#define WRC_CBRT_4 1.5874010519681994748
+#define WRC_CBRT_S1 (1.0 / 3.0)
+#define WRC_CBRT_S2 (2.0 / 9.0)
+#define WRC_CBRT_S3 (14.0 / 81.0)
+#define WRC_CBRT_LO 0x1p-1000 /* outside [LO, HI]: libm's cbrt */
+#define WRC_CBRT_HI 0x1p1000
 static inline double wrc__cbrt(double x)
 {
     return wrc__cbrt_given_inverse(x, 1.0 / x);
@@ -27,7 +43,7 @@ static inline double wrc__cbrt(double x)
  * reduced), so that a loop of cube roots need not wait on a division. */
 static inline double wrc__cbrt_given_inverse(double x, double inv_x)
 {
-    if (!(x >= 0x1p-1000 && x <= 0x1p1000))
+    if (!(x >= WRC_CBRT_LO && x <= WRC_CBRT_HI))
         return cbrt(x);
     uint64_t bits;
     memcpy(&bits, &x, sizeof bits);
@@ -41,16 +57,15 @@ static inline double wrc__cbrt_given_inverse(double x, double inv_x)
     memcpy(&scale, &scale_bits, sizeof scale);
     /* cbrt(m) on [1, 2): the Chebyshev interpolant at 6 nodes, in u = 2 m - 3 (exact) */
     const double u = 2.0 * m - 3.0, u2 = u * u;
-    const double p = (1.1447129481629714 + 0.127190822812266 * u) +
-                     u2 * ((-0.014109073670682443 + 0.0026107903428057204 * u) +
-                           u2 * (-0.000641948171379821 + 0.00015852979140706935 * u));
-    static const double root_of_2_to[3] = {1.0, 1.2599210498948731648, 1.5874010519681994748};
+    const double p = (WRC_CBRT_P0 + WRC_CBRT_P1 * u) +
+                     u2 * ((WRC_CBRT_P2 + WRC_CBRT_P3 * u) + u2 * (WRC_CBRT_P4 + WRC_CBRT_P5 * u));
+    static const double root_of_2_to[3] = {1.0, WRC_CBRT_2, WRC_CBRT_4};
     double y = p * root_of_2_to[r] * scale;
     memcpy(&bits, &y, sizeof bits);
     bits = (bits + (1ull << 35)) & ~((1ull << 36) - 1); /* 17 significant bits, rounded */
     memcpy(&y, &bits, sizeof y);
     const double s = (x - y * y * y) * inv_x;
-    return y + y * s * (1.0 / 3.0 + s * (2.0 / 9.0 + s * (14.0 / 81.0)));
+    return y + y * s * (WRC_CBRT_S1 + s * (WRC_CBRT_S2 + s * WRC_CBRT_S3));
 }
 
 #endif

@@ -169,6 +169,19 @@ typedef struct wrc_row_sum {
     double fx, fy, mz, adhered_area, area;
 } wrc_row_sum;
 
+/* Hertz's m and n inside Kalker's table (a/b in [0.1, 10]): at its end the exact
+ * solution gives m = 4.0141, n = 0.40141 (tests/test_domain.c checks both bounds, the
+ * table mode's 1e-3 interpolation error included). c0^3 must then lie in
+ * [LO3, HI3] for the semi-axes to stay in their range (validate.c, prepare_avx2.c). */
+#define WRC_HERTZ_M_MAX 4.02
+#define WRC_HERTZ_N_MIN 0.401
+#define WRC_HERTZ_SCALE_HI3                                                                  \
+    ((WRC_SEMI_AXIS_MAX / WRC_HERTZ_M_MAX) * (WRC_SEMI_AXIS_MAX / WRC_HERTZ_M_MAX) *        \
+     (WRC_SEMI_AXIS_MAX / WRC_HERTZ_M_MAX))
+#define WRC_HERTZ_SCALE_LO3                                                                  \
+    ((WRC_SEMI_AXIS_MIN / WRC_HERTZ_N_MIN) * (WRC_SEMI_AXIS_MIN / WRC_HERTZ_N_MIN) *        \
+     (WRC_SEMI_AXIS_MIN / WRC_HERTZ_N_MIN))
+
 /* What the fast test of a contact of curvatures or radii computes and the preparation
  * reads, so that neither the curvatures nor cos(theta) is evaluated twice (these members
  * are not set for given semi-axes); then the preparation's own values. */
@@ -292,6 +305,19 @@ void wrc__prepare(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
  * (g[k] for c[k]; the preparation adds to it): the same bits. */
 void wrc__prepare_many(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g,
                        size_t n, wrc_prepared *p, wrc_kalker_cache *cache);
+/* 1 where the handle prepares four contacts at a time in AVX2 lanes (its kernel is
+ * AVX2): wrc__check_prepare() then stands for wrc__first_refused() + wrc__prepare_many(),
+ * with the same bits (prepare_lanes.h). */
+int wrc__prepare_in_lanes(const wrc_config *cfg);
+/* The fast test on contacts [first, n), those below kept that pass it prepared into p[k]
+ * (not NULL cache); returns the first it refuses, or n, whose p[k] is not written. Only
+ * where wrc__prepare_in_lanes(). */
+size_t wrc__check_prepare(const wrc_config *cfg, const wrc_contact *c, size_t first, size_t n,
+                          size_t kept, wrc_prepared *p, wrc_kalker_cache *cache);
+/* The preparation of validated contacts c[0, n) into p, by the lanes or the scalar path
+ * (g: n records for the latter): the bits of wrc__prepare() on each. */
+void wrc__prepare_validated(const wrc_config *cfg, const wrc_contact *c, size_t n,
+                            wrc_checked *g, wrc_prepared *p, wrc_kalker_cache *cache);
 /* The grid sum S of wrc_config.pressure_sum. */
 double wrc__pressure_sum(int grid_x, int grid_y, wrc_bound bound);
 

@@ -9,6 +9,7 @@
 #include "hertz_table.h"
 #include "internal.h"
 #include "kalker_lookup.h"
+#include "prepare_lanes.h"
 
 /* The shape of the pressure, without its scale, at x = a(y) xr in row y = b yb: the
  * reference kernel's formula, (1 - yb^2) (1 - xr^2) = 1 - x^2/a^2 - y^2/b^2. */
@@ -121,4 +122,39 @@ void wrc__prepare(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
     wrc_checked g;
     (void)wrc__contact_checked(c, &g); /* validated: only its values are wanted */
     wrc__prepare_many(cfg, c, &g, 1, p, cache);
+}
+
+int wrc__prepare_in_lanes(const wrc_config *cfg)
+{
+#ifdef WRC_HAVE_AVX2_KERNEL
+    return cfg->kernel == WRC_KERNEL_AVX2; /* chosen only where the CPU has AVX2 */
+#else
+    (void)cfg;
+    return 0;
+#endif
+}
+
+size_t wrc__check_prepare(const wrc_config *cfg, const wrc_contact *c, size_t first, size_t n,
+                          size_t kept, wrc_prepared *p, wrc_kalker_cache *cache)
+{
+#ifdef WRC_HAVE_AVX2_KERNEL
+    return wrc__check_prepare_avx2(cfg, c, first, n, kept, p, cache);
+#else
+    (void)cfg, (void)c, (void)first, (void)kept, (void)p, (void)cache;
+    return n; /* not reached: wrc__prepare_in_lanes() is 0 */
+#endif
+}
+
+void wrc__prepare_validated(const wrc_config *cfg, const wrc_contact *c, size_t n,
+                            wrc_checked *g, wrc_prepared *p, wrc_kalker_cache *cache)
+{
+    if (wrc__prepare_in_lanes(cfg) && cache) {
+        /* a contact the fast test refuses passed the detailed checks: the scalar path */
+        for (size_t k = 0; (k = wrc__check_prepare(cfg, c, k, n, n, p, cache)) < n; k++)
+            wrc__prepare(cfg, &c[k], &p[k], cache);
+        return;
+    }
+    for (size_t k = 0; k < n; k++)
+        (void)wrc__contact_checked(&c[k], &g[k]);
+    wrc__prepare_many(cfg, c, g, n, p, cache);
 }

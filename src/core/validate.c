@@ -34,12 +34,6 @@ typedef struct wrc_range {
     const char *unit;
 } wrc_range;
 
-/* Hertz's m and n inside Kalker's table (a/b in [0.1, 10]): at its end the exact
- * solution gives m = 4.0141, n = 0.40141 (tests/test_domain.c checks both bounds, the
- * table mode's 1e-3 interpolation error included). */
-#define WRC_HERTZ_M_MAX 4.02
-#define WRC_HERTZ_N_MIN 0.401
-
 /* The shortest "%.*g" that reads back as v, so that 10.0000001 is not shown as 10. */
 const char *wrc__shortest(double v, char buf[32])
 {
@@ -260,8 +254,7 @@ static wrc_status check_semi_axes(const wrc_contact *c, where w, wrc_error *err)
  * shared with the fast path. */
 static inline int hertz_scale_in_domain(double num, double den)
 {
-    const double hi = WRC_SEMI_AXIS_MAX / WRC_HERTZ_M_MAX, lo = WRC_SEMI_AXIS_MIN / WRC_HERTZ_N_MIN;
-    return num <= hi * hi * hi * den && num >= lo * lo * lo * den;
+    return num <= WRC_HERTZ_SCALE_HI3 * den && num >= WRC_HERTZ_SCALE_LO3 * den;
 }
 
 /* Hertz's scale c0 = [3 N (1 - nu^2) / (2 E (A + B))]^(1/3): the semi-axes it gives, at

@@ -1,0 +1,427 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* The fast test and the preparation of four contacts at a time, one in each lane of an
+ * AVX2 vector (prepare_lanes.h). Every operation is the scalar path's (validate.c's fast
+ * test, prepare.c, cube_root.h, hertz_table.h, kalker_lookup.h) in its order; the file is
+ * built with -ffp-contract=off, so no multiply-add is fused, and the bits are the same
+ * (tests/test_prepare_lanes.c). Groups of mixed geometry kinds take the scalar path, and
+ * so does Kalker's lookup for a lane whose nu the cache does not hold yet. */
+#include <immintrin.h>
+#include <math.h>
+#include <stddef.h>
+
+#include "cube_root.h"
+#include "internal.h"
+#include "kalker_lookup.h"
+#include "prepare_lanes.h"
+
+/* The members are read as rows of 4 doubles and transposed: their offsets are fixed. */
+_Static_assert(offsetof(wrc_contact, load) == 0 && offsetof(wrc_contact, shear) == 24 &&
+                   offsetof(wrc_contact, friction) == 32 && offsetof(wrc_contact, phi) == 56 &&
+                   offsetof(wrc_contact, geometry) == 64,
+               "wrc_contact's material and creepages: 8 doubles from offset 0");
+_Static_assert(offsetof(wrc_geometry, curvature_a) == 8 && offsetof(wrc_geometry, rolling_radius) == 24 &&
+                   offsetof(wrc_geometry, wheel_radius) == 32 && offsetof(wrc_geometry, rail_radius) == 40 &&
+                   offsetof(wrc_geometry, semi_axis_a) == 48 && offsetof(wrc_geometry, semi_axis_b) == 56,
+               "wrc_geometry: 7 doubles after the kind");
+_Static_assert(offsetof(wrc_prepared, cy) == 32 && offsetof(wrc_prepared, c23) == 64,
+               "wrc_prepared: 9 doubles");
+
+typedef __m256d v4;
+
+static inline v4 set1(double x) { return _mm256_set1_pd(x); }
+static inline v4 add(v4 a, v4 b) { return _mm256_add_pd(a, b); }
+static inline v4 sub(v4 a, v4 b) { return _mm256_sub_pd(a, b); }
+static inline v4 mul(v4 a, v4 b) { return _mm256_mul_pd(a, b); }
+static inline v4 dvd(v4 a, v4 b) { return _mm256_div_pd(a, b); }
+static inline v4 both(v4 a, v4 b) { return _mm256_and_pd(a, b); }
+static inline v4 pick(v4 mask, v4 yes, v4 no) { return _mm256_blendv_pd(no, yes, mask); }
+static inline v4 vabs(v4 v) { return _mm256_andnot_pd(set1(-0.0), v); }
+static inline v4 ge(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GE_OQ); }
+static inline v4 le(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_LE_OQ); }
+static inline v4 gt(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GT_OQ); }
+static inline v4 in(v4 v, double lo, double hi) { return both(ge(v, lo), le(v, hi)); }
+static inline v4 zero_or_in(v4 v, double lo, double hi)
+{
+    return _mm256_or_pd(_mm256_cmp_pd(v, _mm256_setzero_pd(), _CMP_EQ_OQ), in(v, lo, hi));
+}
+/* truncation of a v >= 0 (as (int) v, which the scalar path then adds back as double) */
+static inline v4 trunc4(v4 v) { return _mm256_round_pd(v, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC); }
+static inline v4 gather(const double *base, __m128i index) { return _mm256_i32gather_pd(base, index, 8); }
+
+/* The 4 doubles at byte offset `at` of each of 4 contacts, transposed: out[i] holds
+ * member i of the 4 lanes. */
+static inline void load_members(const wrc_contact *const cp[4], size_t at, v4 out[4])
+{
+    v4 r[4];
+    for (int j = 0; j < 4; j++)
+        r[j] = _mm256_loadu_pd((const double *)(const void *)((const char *)cp[j] + at));
+    v4 t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);
+    v4 t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
+    out[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+    out[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+    out[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+    out[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+/* One group's inputs, a vector each, and what the fast test computes from them. */
+typedef struct lanes {
+    v4 load, young, poisson, shear, friction, xi, eta, phi;
+    v4 A, B, cos_theta, num, den; /* curvatures or radii: as contact_verdict's */
+    v4 semi_a, semi_b;            /* given semi-axes */
+} lanes;
+
+/* contact_verdict's first test: the material, friction and creepages. */
+static inline v4 material_ok(const lanes *l)
+{
+    v4 ok = both(in(l->load, WRC_LOAD_MIN, WRC_LOAD_MAX), in(l->young, WRC_YOUNG_MIN, WRC_YOUNG_MAX));
+    ok = both(ok, both(ge(l->poisson, 0.0), _mm256_cmp_pd(l->poisson, set1(0.5), _CMP_LT_OQ)));
+    ok = both(ok, both(zero_or_in(l->shear, WRC_SHEAR_MIN, WRC_SHEAR_MAX),
+                       zero_or_in(l->friction, WRC_FRICTION_MIN, WRC_FRICTION_MAX)));
+    ok = both(ok, both(le(vabs(l->xi), WRC_CREEPAGE_MAX), le(vabs(l->eta), WRC_CREEPAGE_MAX)));
+    return both(ok, le(vabs(l->phi), WRC_SPIN_MAX));
+}
+
+/* validate.c's inverse_radius: 1/R, 0 for an infinite R, NaN outside the range. */
+static inline v4 inverse_radius(v4 r)
+{
+    const v4 m = vabs(r);
+    v4 q = pick(in(m, WRC_RADIUS_MIN, WRC_RADIUS_MAX), dvd(set1(1.0), r), set1(NAN));
+    return pick(_mm256_cmp_pd(m, set1(INFINITY), _CMP_EQ_OQ), _mm256_setzero_pd(), q);
+}
+
+/* curvatures_in_domain's test for radii, before the curvatures' own range. */
+static inline v4 radii_curvatures(const v4 g[7], lanes *l)
+{
+    /* g: the geometry's doubles after its kind (curvature_a .. semi_axis_b) */
+    const v4 kw = inverse_radius(g[3]), krail = inverse_radius(g[4]);
+    l->A = mul(set1(0.5), dvd(set1(1.0), g[2]));
+    l->B = mul(set1(0.5), sub(krail, kw));
+    const v4 akr = vabs(krail), akw = vabs(kw);
+    const v4 larger = pick(_mm256_cmp_pd(akr, akw, _CMP_GT_OQ), akr, akw);
+    v4 ok = both(in(g[2], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(g[4], 0.0));
+    ok = both(ok, _mm256_cmp_pd(l->B, l->B, _CMP_ORD_Q));
+    const v4 cancels = _mm256_cmp_pd(mul(set1(2.0), l->B), mul(set1(WRC_RADII_CANCELLATION), larger),
+                                     _CMP_LT_OQ);
+    return _mm256_andnot_pd(cancels, ok);
+}
+
+/* The rest of contact_verdict for curvatures or radii: the lanes that pass. */
+static v4 hertz_verdict(const wrc_contact *const cp[4], int kind, lanes *l)
+{
+    v4 g[8];
+    load_members(cp, 72, g);     /* curvature_a, curvature_b, rolling, wheel */
+    load_members(cp, 96, g + 4); /* wheel, rail, semi_a, semi_b */
+    g[4] = g[5];                 /* g[k]: the geometry's double k + 1 (rail at 4) */
+    v4 ok;
+    if (kind == WRC_GEOMETRY_CURVATURES) {
+        l->A = g[0];
+        l->B = g[1];
+        ok = set1(0.0);
+        ok = _mm256_cmp_pd(ok, ok, _CMP_EQ_OQ); /* all lanes */
+    } else {
+        ok = radii_curvatures(g, l);
+    }
+    ok = both(ok, both(in(l->A, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX),
+                       in(l->B, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX)));
+    const v4 sum = add(l->A, l->B);
+    l->cos_theta = dvd(vabs(sub(l->B, l->A)), sum);
+    l->num = mul(mul(set1(3.0), l->load), sub(set1(1.0), mul(l->poisson, l->poisson)));
+    l->den = mul(mul(set1(2.0), l->young), sum);
+    ok = both(ok, le(l->cos_theta, wrc__cos_theta_kalker_limit));
+    ok = both(ok, _mm256_cmp_pd(l->num, mul(set1(WRC_HERTZ_SCALE_HI3), l->den), _CMP_LE_OQ));
+    return both(ok, _mm256_cmp_pd(l->num, mul(set1(WRC_HERTZ_SCALE_LO3), l->den), _CMP_GE_OQ));
+}
+
+/* contact_verdict for given semi-axes. */
+static v4 semi_axes_verdict(const wrc_contact *const cp[4], lanes *l)
+{
+    v4 g[4];
+    load_members(cp, 96, g); /* wheel, rail, semi_a, semi_b */
+    l->semi_a = g[2];
+    l->semi_b = g[3];
+    v4 ok = both(in(l->semi_a, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX),
+                 in(l->semi_b, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX));
+    const v4 ratio = dvd(l->semi_a, l->semi_b);
+    const v4 p0 = dvd(mul(set1(3.0), l->load), mul(mul(set1(2.0 * M_PI), l->semi_a), l->semi_b));
+    ok = both(ok, in(ratio, WRC_KALKER_MIN_RATIO, WRC_KALKER_MAX_RATIO));
+    return both(ok, in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX));
+}
+
+/* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]. */
+static v4 cbrt4(v4 x, v4 inv_x)
+{
+    const __m256i bits = _mm256_castpd_si256(x);
+    const __m256i t = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(2046));
+    /* t / 3 as (t 43691) >> 17: 3 * 43691 = 2^17 + 1, exact for t < 2^17 (t <= 4093) */
+    const __m256i q = _mm256_srli_epi64(_mm256_mul_epu32(t, _mm256_set1_epi64x(43691)), 17);
+    const __m256i r = _mm256_sub_epi64(t, _mm256_add_epi64(q, _mm256_add_epi64(q, q)));
+    const __m256i m_bits = _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi64x(0x000FFFFFFFFFFFFFll)),
+                                           _mm256_set1_epi64x(0x3FF0000000000000ll));
+    const v4 m = _mm256_castsi256_pd(m_bits), scale = _mm256_castsi256_pd(_mm256_slli_epi64(q, 52));
+    const v4 u = sub(mul(set1(2.0), m), set1(3.0)), u2 = mul(u, u);
+    const v4 p = add(add(set1(WRC_CBRT_P0), mul(set1(WRC_CBRT_P1), u)),
+                     mul(u2, add(add(set1(WRC_CBRT_P2), mul(set1(WRC_CBRT_P3), u)),
+                                 mul(u2, add(set1(WRC_CBRT_P4), mul(set1(WRC_CBRT_P5), u))))));
+    const v4 r1 = _mm256_castsi256_pd(_mm256_cmpeq_epi64(r, _mm256_set1_epi64x(1)));
+    const v4 r2 = _mm256_castsi256_pd(_mm256_cmpeq_epi64(r, _mm256_set1_epi64x(2)));
+    const v4 root = pick(r1, set1(WRC_CBRT_2), pick(r2, set1(WRC_CBRT_4), set1(1.0)));
+    __m256i y_bits = _mm256_castpd_si256(mul(mul(p, root), scale));
+    y_bits = _mm256_and_si256(_mm256_add_epi64(y_bits, _mm256_set1_epi64x(1ll << 35)),
+                              _mm256_set1_epi64x(~((1ll << 36) - 1))); /* 17 bits, rounded */
+    const v4 y = _mm256_castsi256_pd(y_bits);
+    const v4 s = mul(sub(x, mul(mul(y, y), y)), inv_x);
+    v4 root3 = add(y, mul(mul(y, s), add(set1(WRC_CBRT_S1),
+                                         mul(s, add(set1(WRC_CBRT_S2), mul(s, set1(WRC_CBRT_S3)))))));
+    const int inside = _mm256_movemask_pd(both(ge(x, WRC_CBRT_LO), le(x, WRC_CBRT_HI)));
+    if (inside != 0xF) { /* never for a contact in the domain */
+        double xs[4], out[4];
+        _mm256_storeu_pd(xs, x);
+        _mm256_storeu_pd(out, root3);
+        for (int j = 0; j < 4; j++)
+            if (!(inside >> j & 1))
+                out[j] = cbrt(xs[j]);
+        root3 = _mm256_loadu_pd(out);
+    }
+    return root3;
+}
+
+void wrc__cbrt_lanes_avx2(const double x[4], const double inv_x[4], double out[4])
+{
+    _mm256_storeu_pd(out, cbrt4(_mm256_loadu_pd(x), _mm256_loadu_pd(inv_x)));
+}
+
+/* hertz_table.h's m and n at the abscissa s. */
+static inline void table_mn(v4 s, v4 *m, v4 *n)
+{
+    const v4 u = mul(sub(s, set1(wrc__hertz_table_start)), set1(wrc__hertz_table_inverse_step));
+    const double last = (double)(wrc__hertz_table_count - 2);
+    const v4 clamped = pick(ge(u, last), set1(last), pick(ge(u, 0.0), u, _mm256_setzero_pd()));
+    const v4 i = trunc4(clamped);
+    v4 w = sub(u, i);
+    w = pick(_mm256_cmp_pd(w, w, _CMP_UNORD_Q), _mm256_setzero_pd(), w);
+    const __m128i at = _mm256_cvttpd_epi32(mul(i, set1(3.0))); /* rows of 3: m, n, r */
+    const double *t = &wrc__hertz_table[0][0];
+    const v4 m0 = gather(t, at), n0 = gather(t + 1, at), m1 = gather(t + 3, at), n1 = gather(t + 4, at);
+    *m = add(m0, mul(w, sub(m1, m0)));
+    *n = add(n0, mul(w, sub(n1, n0)));
+}
+
+/* The exact m and n of the lanes in `want` (elliptic integrals: lane by lane); 1 elsewhere. */
+static void exact_mn(v4 cos_theta, int want, v4 *m, v4 *n)
+{
+    double c[4], mm[4] = {1, 1, 1, 1}, nn[4] = {1, 1, 1, 1}, r;
+    _mm256_storeu_pd(c, cos_theta);
+    for (int j = 0; j < 4; j++)
+        if (want >> j & 1)
+            wrc__hertz_exact_cos(c[j], &mm[j], &nn[j], &r, NULL);
+    *m = _mm256_loadu_pd(mm);
+    *n = _mm256_loadu_pd(nn);
+}
+
+/* A group's ellipse and what the flexibilities divide by (prepare.c's ellipses()). */
+typedef struct ellipse_lanes {
+    v4 a, b, kalker_g, inverse, root_ab, h; /* h: G = (E or the given shear) / h */
+} ellipse_lanes;
+
+static inline v4 shear_divisor(const lanes *l)
+{
+    return pick(gt(l->shear, 0.0), set1(1.0), mul(set1(2.0), add(set1(1.0), l->poisson)));
+}
+
+static void hertz_ellipses(const wrc_config *cfg, const lanes *l, int ok, ellipse_lanes *e)
+{
+    const v4 c0_cubed = dvd(l->num, l->den), inverse_c0_cubed = dvd(l->den, l->num);
+    v4 m, n;
+    if (cfg->hertz_mode == WRC_HERTZ_EXACT)
+        exact_mn(l->cos_theta, ok, &m, &n);
+    else
+        table_mn(_mm256_sqrt_pd(mul(set1(0.5), sub(set1(1.0), l->cos_theta))), &m, &n);
+    e->h = shear_divisor(l);
+    const v4 mn = mul(m, n);
+    const v4 inverse_mnh = dvd(set1(1.0), mul(mn, e->h)), root_mn = _mm256_sqrt_pd(mn);
+    e->kalker_g = dvd(n, m);
+    const v4 c0 = cbrt4(c0_cubed, inverse_c0_cubed);
+    const v4 inverse_c0 = mul(mul(c0, c0), inverse_c0_cubed);
+    const v4 major_along_x = _mm256_cmp_pd(l->A, l->B, _CMP_LE_OQ);
+    e->a = mul(pick(major_along_x, m, n), c0);
+    e->b = mul(pick(major_along_x, n, m), c0);
+    e->inverse = mul(mul(inverse_mnh, inverse_c0), inverse_c0);
+    e->root_ab = mul(root_mn, c0);
+}
+
+static void semi_axes_ellipses(const lanes *l, ellipse_lanes *e)
+{
+    const v4 a = l->semi_a, b = l->semi_b, a_le_b = _mm256_cmp_pd(a, b, _CMP_LE_OQ);
+    e->a = a;
+    e->b = b;
+    e->kalker_g = dvd(pick(a_le_b, a, b), pick(a_le_b, b, a)); /* wrc__kalker_g */
+    e->h = shear_divisor(l);
+    const v4 ab = mul(a, b);
+    e->inverse = dvd(set1(1.0), mul(ab, e->h));
+    e->root_ab = _mm256_sqrt_pd(ab);
+}
+
+/* The offset in cache->rows of each lane's nu, and the lanes of `want` it does not hold. */
+static inline int kalker_slots(const wrc_kalker_cache *cache, v4 nu, int want, v4 *offset)
+{
+    v4 found = _mm256_setzero_pd(), at = _mm256_setzero_pd();
+    const int used = cache->valid ? cache->used : 0; /* an invalid cache holds none */
+    for (int s = 0; s < used; s++) {
+        const v4 hit = _mm256_cmp_pd(nu, set1(cache->slot_poisson[s]), _CMP_EQ_OQ);
+        found = _mm256_or_pd(found, hit);
+        at = pick(hit, set1(60.0 * s), at); /* rows[slot][2][10][3] */
+    }
+    *offset = at;
+    return want & ~_mm256_movemask_pd(found);
+}
+
+/* Kalker's coefficients of the lanes in `want` (prepare.c's flexibilities() lookup): the
+ * rows from the cache by gathers, or lane by lane through wrc__kalker_cache_use where a nu
+ * is new to it, in contact order as the scalar loop goes. */
+static void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_lanes *e,
+                         int want, v4 c[3])
+{
+    const v4 branch = _mm256_cmp_pd(e->a, e->b, _CMP_GT_OQ);
+    v4 offset;
+    if (kalker_slots(cache, l->poisson, want, &offset)) {
+        double nu[4], a[4], b[4], g[4], out[3][4] = {{0}};
+        _mm256_storeu_pd(nu, l->poisson), _mm256_storeu_pd(a, e->a);
+        _mm256_storeu_pd(b, e->b), _mm256_storeu_pd(g, e->kalker_g);
+        for (int j = 0; j < 4; j++) {
+            if (!(want >> j & 1))
+                continue;
+            wrc_creep_coefficients kc;
+            wrc__kalker_cache_use(cache, nu[j]);
+            wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], a[j] > b[j], g[j], &kc);
+            out[0][j] = kc.c11, out[1][j] = kc.c22, out[2][j] = kc.c23;
+        }
+        for (int k = 0; k < 3; k++)
+            c[k] = _mm256_loadu_pd(out[k]);
+        return;
+    }
+    /* wrc__kalker_locate_g: the row and weight */
+    const v4 u = sub(mul(e->kalker_g, set1(10.0)), set1(1.0));
+    const v4 row = trunc4(pick(ge(u, 8.0), set1(8.0), pick(ge(u, 0.0), u, _mm256_setzero_pd())));
+    const v4 wk = sub(u, row);
+    const v4 w = pick(ge(wk, 0.0), pick(le(wk, 1.0), wk, set1(1.0)), _mm256_setzero_pd());
+    const v4 at = add(add(offset, _mm256_and_pd(branch, set1(30.0))), mul(row, set1(3.0)));
+    const __m128i i = _mm256_cvttpd_epi32(at);
+    const double *rows = &cache->rows[0][0][0][0];
+    const v4 w_zero = _mm256_cmp_pd(w, _mm256_setzero_pd(), _CMP_EQ_OQ);
+    for (int k = 0; k < 3; k++) { /* wrc__kalker_lerp */
+        const v4 lo = gather(rows + k, i), hi = gather(rows + 3 + k, i);
+        c[k] = pick(w_zero, lo, add(lo, mul(w, sub(hi, lo))));
+    }
+}
+
+/* The flexibilities folded into the slips (flexibilities() of prepare.c): the prepared
+ * contact's 9 members, a vector each. */
+static void flexibilities(const lanes *l, const ellipse_lanes *e, const v4 c[3],
+                          double inverse_sum, v4 out[9])
+{
+    const v4 inv_ab = mul(e->inverse, e->h), inv_a = mul(e->b, inv_ab);
+    const v4 G_over_a = mul(mul(pick(gt(l->shear, 0.0), l->shear, l->young), e->b), e->inverse);
+    out[0] = e->a;
+    out[1] = e->b;
+    out[2] = mul(mul(mul(l->friction, l->load), inv_ab), set1(inverse_sum));
+    out[3] = mul(mul(mul(l->xi, set1(3.0 / 8.0)), c[0]), G_over_a);
+    out[4] = mul(mul(mul(l->eta, set1(3.0 / 8.0)), c[1]), G_over_a);
+    out[5] = mul(mul(mul(mul(mul(l->phi, set1(4.0 / M_PI)), c[2]), G_over_a), e->root_ab), inv_a);
+    out[6] = c[0];
+    out[7] = c[1];
+    out[8] = c[2];
+}
+
+/* The 9 members' vectors written to the prepared contacts of the lanes in `lanes_out`. */
+static void store_prepared(const v4 f[9], int lanes_out, wrc_prepared *p)
+{
+    v4 lo[4], hi[4];
+    for (int h = 0; h < 2; h++) { /* members 0-3, then 4-7: transposed back to contacts */
+        const v4 *s = f + 4 * h;
+        v4 t0 = _mm256_unpacklo_pd(s[0], s[1]), t1 = _mm256_unpackhi_pd(s[0], s[1]);
+        v4 t2 = _mm256_unpacklo_pd(s[2], s[3]), t3 = _mm256_unpackhi_pd(s[2], s[3]);
+        v4 *d = h ? hi : lo;
+        d[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
+        d[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
+        d[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
+        d[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+    }
+    double c23[4];
+    _mm256_storeu_pd(c23, f[8]);
+    for (int j = 0; j < 4; j++)
+        if (lanes_out >> j & 1) {
+            _mm256_storeu_pd(&p[j].a, lo[j]);
+            _mm256_storeu_pd(&p[j].cy, hi[j]);
+            p[j].c23 = c23[j];
+        }
+}
+
+/* A group the lanes do not take (mixed or unknown geometry kinds): the scalar path, contact
+ * by contact. Returns the lanes the fast test refuses. */
+static int scalar_group(const wrc_config *cfg, const wrc_contact *c, int count, int prepared,
+                        wrc_prepared *p, wrc_kalker_cache *cache)
+{
+    int refused = 0;
+    for (int j = 0; j < count; j++) {
+        wrc_checked g;
+        if (!wrc__contact_checked(&c[j], &g))
+            refused |= 1 << j;
+        else if (j < prepared)
+            wrc__prepare_many(cfg, &c[j], &g, 1, &p[j], cache);
+    }
+    return refused;
+}
+
+/* Contacts c[0, count), count <= 4: the fast test, and the first `prepared` of them that
+ * pass it prepared into p. Returns the lanes it refuses. */
+static int group(const wrc_config *cfg, const wrc_contact *c, int count, int prepared,
+                 wrc_prepared *p, wrc_kalker_cache *cache, double inverse_sum)
+{
+    const int kind = (int)c[0].geometry.kind;
+    int mixed = kind != WRC_GEOMETRY_CURVATURES && kind != WRC_GEOMETRY_RADII &&
+                kind != WRC_GEOMETRY_SEMI_AXES;
+    const wrc_contact *cp[4];
+    for (int j = 0; j < 4; j++) { /* a short group's missing lanes repeat its first */
+        cp[j] = &c[j < count ? j : 0];
+        mixed |= (int)cp[j]->geometry.kind != kind;
+    }
+    if (mixed)
+        return scalar_group(cfg, c, count, prepared, p, cache);
+    lanes l;
+    v4 m[8];
+    load_members(cp, 0, m);
+    load_members(cp, 32, m + 4);
+    l.load = m[0], l.young = m[1], l.poisson = m[2], l.shear = m[3];
+    l.friction = m[4], l.xi = m[5], l.eta = m[6], l.phi = m[7];
+    const v4 ok_lanes = both(material_ok(&l), kind == WRC_GEOMETRY_SEMI_AXES
+                                                  ? semi_axes_verdict(cp, &l)
+                                                  : hertz_verdict(cp, kind, &l));
+    const int real = (1 << count) - 1, ok = _mm256_movemask_pd(ok_lanes) & real;
+    const int out = ok & ((1 << prepared) - 1);
+    if (out) {
+        ellipse_lanes e;
+        if (kind == WRC_GEOMETRY_SEMI_AXES)
+            semi_axes_ellipses(&l, &e);
+        else
+            hertz_ellipses(cfg, &l, out, &e);
+        v4 kc[3], f[9];
+        kalker_lanes(cache, &l, &e, out, kc);
+        flexibilities(&l, &e, kc, inverse_sum, f);
+        store_prepared(f, out, p);
+    }
+    return real & ~ok;
+}
+
+size_t wrc__check_prepare_avx2(const wrc_config *cfg, const wrc_contact *c, size_t first,
+                               size_t n, size_t kept, wrc_prepared *p, wrc_kalker_cache *cache)
+{
+    const double inverse_sum = 1.0 / cfg->pressure_sum;
+    for (size_t k = first; k < n; k += 4) {
+        const int count = n - k < 4 ? (int)(n - k) : 4;
+        const int prepared = k >= kept ? 0 : kept - k < (size_t)count ? (int)(kept - k) : count;
+        const int refused = group(cfg, c + k, count, prepared, p + k, cache, inverse_sum);
+        if (refused)
+            return k + (size_t)__builtin_ctz((unsigned)refused);
+    }
+    return n;
+}
