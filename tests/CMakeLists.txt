@@ -15,7 +15,8 @@ function(wrc_test name)
   wrc_target_defaults(${name})
 endfunction()
 
-foreach(t test_hertz test_kalker test_creepage test_errors test_kernels test_abi test_domain)
+foreach(t test_hertz test_kalker test_creepage test_errors test_kernels test_abi test_domain
+    test_prepare_lanes)
   wrc_test(${t})
   add_test(NAME ${t} COMMAND ${t})
   set_tests_properties(${t} PROPERTIES LABELS core)

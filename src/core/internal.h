@@ -318,6 +318,8 @@ size_t wrc__check_prepare(const wrc_config *cfg, const wrc_contact *c, size_t fi
  * (g: n records for the latter): the bits of wrc__prepare() on each. */
 void wrc__prepare_validated(const wrc_config *cfg, const wrc_contact *c, size_t n,
                             wrc_checked *g, wrc_prepared *p, wrc_kalker_cache *cache);
+/* The lanes' cube root of 4 values (for the tests): 1, or 0 where there are no lanes. */
+int wrc__cbrt_in_lanes(const double x[4], const double inv_x[4], double out[4]);
 /* The grid sum S of wrc_config.pressure_sum. */
 double wrc__pressure_sum(int grid_x, int grid_y, wrc_bound bound);
 

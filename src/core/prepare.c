@@ -158,3 +158,15 @@ void wrc__prepare_validated(const wrc_config *cfg, const wrc_contact *c, size_t 
         (void)wrc__contact_checked(&c[k], &g[k]);
     wrc__prepare_many(cfg, c, g, n, p, cache);
 }
+
+int wrc__cbrt_in_lanes(const double x[4], const double inv_x[4], double out[4])
+{
+#ifdef WRC_HAVE_AVX2_KERNEL
+    if (wrc__cpu_has_avx2()) {
+        wrc__cbrt_lanes_avx2(x, inv_x, out);
+        return 1;
+    }
+#endif
+    (void)x, (void)inv_x, (void)out;
+    return 0;
+}

@@ -8,6 +8,7 @@
 #include <immintrin.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "cube_root.h"
 #include "internal.h"
@@ -46,21 +47,37 @@ static inline v4 zero_or_in(v4 v, double lo, double hi)
 }
 /* truncation of a v >= 0 (as (int) v, which the scalar path then adds back as double) */
 static inline v4 trunc4(v4 v) { return _mm256_round_pd(v, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC); }
-static inline v4 gather(const double *base, __m128i index) { return _mm256_i32gather_pd(base, index, 8); }
+
+/* Two doubles at base + at[j] for each lane j, as two vectors: first[j] = base[at[j]],
+ * second[j] = base[at[j] + 1]. Loads and shuffles: a gather costs more here (Zen 1). */
+static inline void load_pairs(const double *base, const int at[4], v4 *first, v4 *second)
+{
+    const v4 x = _mm256_set_m128d(_mm_loadu_pd(base + at[2]), _mm_loadu_pd(base + at[0]));
+    const v4 y = _mm256_set_m128d(_mm_loadu_pd(base + at[3]), _mm_loadu_pd(base + at[1]));
+    *first = _mm256_unpacklo_pd(x, y);
+    *second = _mm256_unpackhi_pd(x, y);
+}
+
+/* Lane indices from exact small integers held as doubles. */
+static inline void lane_indices(v4 at, int out[4])
+{
+    _mm_storeu_si128((__m128i *)(void *)out, _mm256_cvttpd_epi32(at));
+}
 
 /* The 4 doubles at byte offset `at` of each of 4 contacts, transposed: out[i] holds
- * member i of the 4 lanes. */
+ * member i of the 4 lanes. By pairs of 128-bit loads (a 256-bit lane-crossing shuffle
+ * costs 8 micro-ops on Zen 1). */
 static inline void load_members(const wrc_contact *const cp[4], size_t at, v4 out[4])
 {
-    v4 r[4];
+    const double *d[4];
     for (int j = 0; j < 4; j++)
-        r[j] = _mm256_loadu_pd((const double *)(const void *)((const char *)cp[j] + at));
-    v4 t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);
-    v4 t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
-    out[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
-    out[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
-    out[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
-    out[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+        d[j] = (const double *)(const void *)((const char *)cp[j] + at);
+    for (int h = 0; h < 2; h++) {
+        const v4 x = _mm256_set_m128d(_mm_loadu_pd(d[2] + 2 * h), _mm_loadu_pd(d[0] + 2 * h));
+        const v4 y = _mm256_set_m128d(_mm_loadu_pd(d[3] + 2 * h), _mm_loadu_pd(d[1] + 2 * h));
+        out[2 * h] = _mm256_unpacklo_pd(x, y);
+        out[2 * h + 1] = _mm256_unpackhi_pd(x, y);
+    }
 }
 
 /* One group's inputs, a vector each, and what the fast test computes from them. */
@@ -148,7 +165,7 @@ static v4 semi_axes_verdict(const wrc_contact *const cp[4], lanes *l)
 }
 
 /* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]. */
-static v4 cbrt4(v4 x, v4 inv_x)
+static inline v4 cbrt4(v4 x, v4 inv_x)
 {
     const __m256i bits = _mm256_castpd_si256(x);
     const __m256i t = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(2046));
@@ -199,9 +216,12 @@ static inline void table_mn(v4 s, v4 *m, v4 *n)
     const v4 i = trunc4(clamped);
     v4 w = sub(u, i);
     w = pick(_mm256_cmp_pd(w, w, _CMP_UNORD_Q), _mm256_setzero_pd(), w);
-    const __m128i at = _mm256_cvttpd_epi32(mul(i, set1(3.0))); /* rows of 3: m, n, r */
+    int at[4];
+    lane_indices(mul(i, set1(3.0)), at); /* rows of 3: m, n, r */
     const double *t = &wrc__hertz_table[0][0];
-    const v4 m0 = gather(t, at), n0 = gather(t + 1, at), m1 = gather(t + 3, at), n1 = gather(t + 4, at);
+    v4 m0, n0, m1, n1;
+    load_pairs(t, at, &m0, &n0);
+    load_pairs(t + 3, at, &m1, &n1);
     *m = add(m0, mul(w, sub(m1, m0)));
     *n = add(n0, mul(w, sub(n1, n0)));
 }
@@ -218,47 +238,62 @@ static void exact_mn(v4 cos_theta, int want, v4 *m, v4 *n)
     *n = _mm256_loadu_pd(nn);
 }
 
-/* A group's ellipse and what the flexibilities divide by (prepare.c's ellipses()). */
+/* What a group carries between the passes: after the first, Hertz's inputs; after the
+ * second, the ellipse and what the flexibilities divide by (prepare.c's ellipses()). */
 typedef struct ellipse_lanes {
-    v4 a, b, kalker_g, inverse, root_ab, h; /* h: G = (E or the given shear) / h */
+    v4 a, b, kalker_g, inverse, root_ab; /* root_ab: sqrt(a b) */
 } ellipse_lanes;
+typedef struct group_state {
+    int kind;     /* the group's geometry kind; -1: done by the scalar path */
+    int prepared; /* the lanes to prepare */
+    v4 h;         /* G = (E or the given shear) / h */
+    v4 c0_cubed, inverse_c0_cubed, at, major_along_x; /* at: the table's abscissa, or cos */
+    ellipse_lanes e;
+} group_state;
 
 static inline v4 shear_divisor(const lanes *l)
 {
     return pick(gt(l->shear, 0.0), set1(1.0), mul(set1(2.0), add(set1(1.0), l->poisson)));
 }
 
-static void hertz_ellipses(const wrc_config *cfg, const lanes *l, int ok, ellipse_lanes *e)
+/* Hertz's ellipse from the first pass's inputs. */
+static void hertz_ellipses(const wrc_config *cfg, group_state *s)
 {
-    const v4 c0_cubed = dvd(l->num, l->den), inverse_c0_cubed = dvd(l->den, l->num);
     v4 m, n;
     if (cfg->hertz_mode == WRC_HERTZ_EXACT)
-        exact_mn(l->cos_theta, ok, &m, &n);
+        exact_mn(s->at, s->prepared, &m, &n);
     else
-        table_mn(_mm256_sqrt_pd(mul(set1(0.5), sub(set1(1.0), l->cos_theta))), &m, &n);
-    e->h = shear_divisor(l);
+        table_mn(s->at, &m, &n);
     const v4 mn = mul(m, n);
-    const v4 inverse_mnh = dvd(set1(1.0), mul(mn, e->h)), root_mn = _mm256_sqrt_pd(mn);
-    e->kalker_g = dvd(n, m);
-    const v4 c0 = cbrt4(c0_cubed, inverse_c0_cubed);
-    const v4 inverse_c0 = mul(mul(c0, c0), inverse_c0_cubed);
-    const v4 major_along_x = _mm256_cmp_pd(l->A, l->B, _CMP_LE_OQ);
-    e->a = mul(pick(major_along_x, m, n), c0);
-    e->b = mul(pick(major_along_x, n, m), c0);
-    e->inverse = mul(mul(inverse_mnh, inverse_c0), inverse_c0);
-    e->root_ab = mul(root_mn, c0);
+    const v4 inverse_mnh = dvd(set1(1.0), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
+    s->e.kalker_g = dvd(n, m);
+    const v4 c0 = cbrt4(s->c0_cubed, s->inverse_c0_cubed);
+    const v4 inverse_c0 = mul(mul(c0, c0), s->inverse_c0_cubed);
+    s->e.a = mul(pick(s->major_along_x, m, n), c0);
+    s->e.b = mul(pick(s->major_along_x, n, m), c0);
+    s->e.inverse = mul(mul(inverse_mnh, inverse_c0), inverse_c0);
+    s->e.root_ab = mul(root_mn, c0);
 }
 
-static void semi_axes_ellipses(const lanes *l, ellipse_lanes *e)
+static void semi_axes_ellipses(const lanes *l, group_state *s)
 {
     const v4 a = l->semi_a, b = l->semi_b, a_le_b = _mm256_cmp_pd(a, b, _CMP_LE_OQ);
-    e->a = a;
-    e->b = b;
-    e->kalker_g = dvd(pick(a_le_b, a, b), pick(a_le_b, b, a)); /* wrc__kalker_g */
-    e->h = shear_divisor(l);
+    s->e.a = a;
+    s->e.b = b;
+    s->e.kalker_g = dvd(pick(a_le_b, a, b), pick(a_le_b, b, a)); /* wrc__kalker_g */
     const v4 ab = mul(a, b);
-    e->inverse = dvd(set1(1.0), mul(ab, e->h));
-    e->root_ab = _mm256_sqrt_pd(ab);
+    s->e.inverse = dvd(set1(1.0), mul(ab, s->h));
+    s->e.root_ab = _mm256_sqrt_pd(ab);
+}
+
+/* The material members of the group's contacts. */
+static inline void load_material(const wrc_contact *const cp[4], lanes *l)
+{
+    v4 m[8];
+    load_members(cp, 0, m);
+    load_members(cp, 32, m + 4);
+    l->load = m[0], l->young = m[1], l->poisson = m[2], l->shear = m[3];
+    l->friction = m[4], l->xi = m[5], l->eta = m[6], l->phi = m[7];
 }
 
 /* The offset in cache->rows of each lane's nu, and the lanes of `want` it does not hold. */
@@ -276,7 +311,7 @@ static inline int kalker_slots(const wrc_kalker_cache *cache, v4 nu, int want, v
 }
 
 /* Kalker's coefficients of the lanes in `want` (prepare.c's flexibilities() lookup): the
- * rows from the cache by gathers, or lane by lane through wrc__kalker_cache_use where a nu
+ * rows from the cache by loads, or lane by lane through wrc__kalker_cache_use where a nu
  * is new to it, in contact order as the scalar loop goes. */
 static void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_lanes *e,
                          int want, v4 c[3])
@@ -305,21 +340,25 @@ static void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_
     const v4 wk = sub(u, row);
     const v4 w = pick(ge(wk, 0.0), pick(le(wk, 1.0), wk, set1(1.0)), _mm256_setzero_pd());
     const v4 at = add(add(offset, _mm256_and_pd(branch, set1(30.0))), mul(row, set1(3.0)));
-    const __m128i i = _mm256_cvttpd_epi32(at);
+    int i[4];
+    lane_indices(at, i);
     const double *rows = &cache->rows[0][0][0][0];
+    v4 lo[3], hi[3]; /* c11, c22, c23 of row k and of k + 1: 6 doubles from rows + i */
+    load_pairs(rows, i, &lo[0], &lo[1]);
+    load_pairs(rows + 2, i, &lo[2], &hi[0]);
+    load_pairs(rows + 4, i, &hi[1], &hi[2]);
     const v4 w_zero = _mm256_cmp_pd(w, _mm256_setzero_pd(), _CMP_EQ_OQ);
-    for (int k = 0; k < 3; k++) { /* wrc__kalker_lerp */
-        const v4 lo = gather(rows + k, i), hi = gather(rows + 3 + k, i);
-        c[k] = pick(w_zero, lo, add(lo, mul(w, sub(hi, lo))));
-    }
+    for (int k = 0; k < 3; k++) /* wrc__kalker_lerp */
+        c[k] = pick(w_zero, lo[k], add(lo[k], mul(w, sub(hi[k], lo[k]))));
 }
 
 /* The flexibilities folded into the slips (flexibilities() of prepare.c): the prepared
  * contact's 9 members, a vector each. */
-static void flexibilities(const lanes *l, const ellipse_lanes *e, const v4 c[3],
+static void flexibilities(const lanes *l, const group_state *s, const v4 c[3],
                           double inverse_sum, v4 out[9])
 {
-    const v4 inv_ab = mul(e->inverse, e->h), inv_a = mul(e->b, inv_ab);
+    const ellipse_lanes *e = &s->e;
+    const v4 inv_ab = mul(e->inverse, s->h), inv_a = mul(e->b, inv_ab);
     const v4 G_over_a = mul(mul(pick(gt(l->shear, 0.0), l->shear, l->young), e->b), e->inverse);
     out[0] = e->a;
     out[1] = e->b;
@@ -332,32 +371,30 @@ static void flexibilities(const lanes *l, const ellipse_lanes *e, const v4 c[3],
     out[8] = c[2];
 }
 
-/* The 9 members' vectors written to the prepared contacts of the lanes in `lanes_out`. */
+/* The 9 members' vectors written to the prepared contacts of the lanes in `lanes_out`:
+ * members in pairs, unpacked to (contact 0, 2) and (1, 3) and stored by halves. */
 static void store_prepared(const v4 f[9], int lanes_out, wrc_prepared *p)
 {
-    v4 lo[4], hi[4];
-    for (int h = 0; h < 2; h++) { /* members 0-3, then 4-7: transposed back to contacts */
-        const v4 *s = f + 4 * h;
-        v4 t0 = _mm256_unpacklo_pd(s[0], s[1]), t1 = _mm256_unpackhi_pd(s[0], s[1]);
-        v4 t2 = _mm256_unpacklo_pd(s[2], s[3]), t3 = _mm256_unpackhi_pd(s[2], s[3]);
-        v4 *d = h ? hi : lo;
-        d[0] = _mm256_permute2f128_pd(t0, t2, 0x20);
-        d[1] = _mm256_permute2f128_pd(t1, t3, 0x20);
-        d[2] = _mm256_permute2f128_pd(t0, t2, 0x31);
-        d[3] = _mm256_permute2f128_pd(t1, t3, 0x31);
+    double *d[4];
+    for (int j = 0; j < 4; j++)
+        d[j] = &p[j].a;
+    for (int m = 0; m < 8; m += 2) {
+        const v4 even = _mm256_unpacklo_pd(f[m], f[m + 1]), odd = _mm256_unpackhi_pd(f[m], f[m + 1]);
+        const __m128d half[4] = {_mm256_castpd256_pd128(even), _mm256_castpd256_pd128(odd),
+                                 _mm256_extractf128_pd(even, 1), _mm256_extractf128_pd(odd, 1)};
+        for (int j = 0; j < 4; j++)
+            if (lanes_out >> j & 1)
+                _mm_storeu_pd(d[j] + m, half[j]);
     }
     double c23[4];
     _mm256_storeu_pd(c23, f[8]);
     for (int j = 0; j < 4; j++)
-        if (lanes_out >> j & 1) {
-            _mm256_storeu_pd(&p[j].a, lo[j]);
-            _mm256_storeu_pd(&p[j].cy, hi[j]);
+        if (lanes_out >> j & 1)
             p[j].c23 = c23[j];
-        }
 }
 
-/* A group the lanes do not take (mixed or unknown geometry kinds): the scalar path, contact
- * by contact. Returns the lanes the fast test refuses. */
+/* A group the lanes do not take (mixed or unknown geometry kinds, or fewer than 4
+ * contacts): the scalar path, contact by contact. Returns the lanes the fast test refuses. */
 static int scalar_group(const wrc_config *cfg, const wrc_contact *c, int count, int prepared,
                         wrc_prepared *p, wrc_kalker_cache *cache)
 {
@@ -372,56 +409,100 @@ static int scalar_group(const wrc_config *cfg, const wrc_contact *c, int count, 
     return refused;
 }
 
-/* Contacts c[0, count), count <= 4: the fast test, and the first `prepared` of them that
- * pass it prepared into p. Returns the lanes it refuses. */
-static int group(const wrc_config *cfg, const wrc_contact *c, int count, int prepared,
-                 wrc_prepared *p, wrc_kalker_cache *cache, double inverse_sum)
+/* The first pass on 4 contacts: the fast test, and Hertz's inputs (c0^3, its inverse and
+ * the table's abscissa) or the given ellipse. Returns the lanes it refuses; s->prepared:
+ * those passing below `prepared`. */
+static int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
+                      wrc_prepared *p, wrc_kalker_cache *cache, group_state *s)
 {
     const int kind = (int)c[0].geometry.kind;
     int mixed = kind != WRC_GEOMETRY_CURVATURES && kind != WRC_GEOMETRY_RADII &&
                 kind != WRC_GEOMETRY_SEMI_AXES;
-    const wrc_contact *cp[4];
-    for (int j = 0; j < 4; j++) { /* a short group's missing lanes repeat its first */
-        cp[j] = &c[j < count ? j : 0];
-        mixed |= (int)cp[j]->geometry.kind != kind;
-    }
+    const wrc_contact *const cp[4] = {&c[0], &c[1], &c[2], &c[3]};
+    for (int j = 1; j < 4; j++)
+        mixed |= (int)c[j].geometry.kind != kind;
+    s->kind = mixed ? -1 : kind;
+    s->prepared = 0;
     if (mixed)
-        return scalar_group(cfg, c, count, prepared, p, cache);
+        return scalar_group(cfg, c, 4, prepared, p, cache);
     lanes l;
-    v4 m[8];
-    load_members(cp, 0, m);
-    load_members(cp, 32, m + 4);
-    l.load = m[0], l.young = m[1], l.poisson = m[2], l.shear = m[3];
-    l.friction = m[4], l.xi = m[5], l.eta = m[6], l.phi = m[7];
-    const v4 ok_lanes = both(material_ok(&l), kind == WRC_GEOMETRY_SEMI_AXES
-                                                  ? semi_axes_verdict(cp, &l)
-                                                  : hertz_verdict(cp, kind, &l));
-    const int real = (1 << count) - 1, ok = _mm256_movemask_pd(ok_lanes) & real;
-    const int out = ok & ((1 << prepared) - 1);
-    if (out) {
-        ellipse_lanes e;
-        if (kind == WRC_GEOMETRY_SEMI_AXES)
-            semi_axes_ellipses(&l, &e);
-        else
-            hertz_ellipses(cfg, &l, out, &e);
-        v4 kc[3], f[9];
-        kalker_lanes(cache, &l, &e, out, kc);
-        flexibilities(&l, &e, kc, inverse_sum, f);
-        store_prepared(f, out, p);
+    load_material(cp, &l);
+    const int semi = kind == WRC_GEOMETRY_SEMI_AXES;
+    const v4 ok_lanes = both(material_ok(&l), semi ? semi_axes_verdict(cp, &l) : hertz_verdict(cp, kind, &l));
+    const int ok = _mm256_movemask_pd(ok_lanes);
+    s->prepared = ok & ((1 << prepared) - 1);
+    if (s->prepared) {
+        s->h = shear_divisor(&l);
+        if (semi) {
+            semi_axes_ellipses(&l, s);
+        } else {
+            s->c0_cubed = dvd(l.num, l.den);
+            s->inverse_c0_cubed = dvd(l.den, l.num);
+            s->at = cfg->hertz_mode == WRC_HERTZ_EXACT
+                        ? l.cos_theta
+                        : _mm256_sqrt_pd(mul(set1(0.5), sub(set1(1.0), l.cos_theta)));
+            /* the major axis lies along the direction of the smaller relative curvature */
+            s->major_along_x = _mm256_cmp_pd(l.A, l.B, _CMP_LE_OQ);
+        }
     }
-    return real & ~ok;
+    return 0xF & ~ok;
+}
+
+/* The last pass: Kalker's coefficients, the flexibilities, the prepared contacts. */
+static void last_pass(const wrc_contact *c, wrc_prepared *p, wrc_kalker_cache *cache,
+                      const group_state *s, double inverse_sum)
+{
+    const wrc_contact *const cp[4] = {&c[0], &c[1], &c[2], &c[3]};
+    lanes l;
+    load_material(cp, &l);
+    v4 kc[3], f[9];
+    kalker_lanes(cache, &l, &s->e, s->prepared, kc);
+    flexibilities(&l, s, kc, inverse_sum, f);
+    store_prepared(f, s->prepared, p);
+}
+
+/* Groups are taken in blocks, each pass over the whole block, as the scalar path takes its
+ * contacts: shorter bodies, whose chains of divisions neighbouring groups can overlap. */
+enum { BLOCK_GROUPS = 16 };
+
+/* Contacts [k, k + 4 groups) of c: returns the first refused, or SIZE_MAX. */
+static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_t groups,
+                    size_t kept, wrc_prepared *p, wrc_kalker_cache *cache, double inverse_sum)
+{
+    group_state s[BLOCK_GROUPS];
+    size_t refused_at = SIZE_MAX, g = 0;
+    while (g < groups && refused_at == SIZE_MAX) {
+        const size_t at = k + 4 * g;
+        const int prepared = at >= kept ? 0 : kept - at < 4 ? (int)(kept - at) : 4;
+        const int refused = first_pass(cfg, c + at, prepared, p + at, cache, &s[g]);
+        if (refused)
+            refused_at = at + (size_t)__builtin_ctz((unsigned)refused);
+        g++;
+    }
+    for (size_t i = 0; i < g; i++)
+        if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
+            hertz_ellipses(cfg, &s[i]);
+    for (size_t i = 0; i < g; i++)
+        if (s[i].prepared)
+            last_pass(c + k + 4 * i, p + k + 4 * i, cache, &s[i], inverse_sum);
+    return refused_at;
 }
 
 size_t wrc__check_prepare_avx2(const wrc_config *cfg, const wrc_contact *c, size_t first,
                                size_t n, size_t kept, wrc_prepared *p, wrc_kalker_cache *cache)
 {
     const double inverse_sum = 1.0 / cfg->pressure_sum;
-    for (size_t k = first; k < n; k += 4) {
-        const int count = n - k < 4 ? (int)(n - k) : 4;
-        const int prepared = k >= kept ? 0 : kept - k < (size_t)count ? (int)(kept - k) : count;
-        const int refused = group(cfg, c + k, count, prepared, p + k, cache, inverse_sum);
-        if (refused)
-            return k + (size_t)__builtin_ctz((unsigned)refused);
+    size_t k = first;
+    while (n - k >= 4) {
+        const size_t groups = (n - k) / 4 < BLOCK_GROUPS ? (n - k) / 4 : BLOCK_GROUPS;
+        const size_t refused = block(cfg, c, k, groups, kept, p, cache, inverse_sum);
+        if (refused != SIZE_MAX)
+            return refused;
+        k += 4 * groups;
     }
-    return n;
+    /* the last 0 to 3: the scalar path */
+    const int count = (int)(n - k);
+    const int prepared = k >= kept ? 0 : kept - k < (size_t)count ? (int)(kept - k) : count;
+    const int refused = scalar_group(cfg, c + k, count, prepared, p + k, cache);
+    return refused ? k + (size_t)__builtin_ctz((unsigned)refused) : n;
 }

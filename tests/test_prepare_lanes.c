@@ -1,0 +1,209 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* The preparation in AVX2 lanes (src/core/prepare_avx2.c) against the scalar path it
+ * stands for: the same bits of every prepared member, the same first refused contact,
+ * and its cube root bit for bit against cube_root.h's over the doubles' whole range. The
+ * independent truth is the scalar path itself (whose values tests/test_hertz.c and
+ * test_kalker.c check against the formulas); equality is exact, so there is no bound. */
+#include "test_util.h"
+
+#include "cube_root.h"
+#include "internal.h"
+
+/* A configuration with the AVX2 kernel (so the preparation in lanes), or 0 where the CPU
+ * or the build has none. */
+static int lanes_config(wrc_hertz_mode mode, wrc_config *cfg)
+{
+    wrc_options o;
+    wrc_options_init(&o);
+    o.kernel = WRC_KERNEL_AVX2;
+    o.hertz_mode = mode;
+    wrc_error e;
+    if (wrc__config_from_options(&o, NULL, cfg, &e) != WRC_OK || !wrc__prepare_in_lanes(cfg)) {
+        print_message("no AVX2 preparation here (%s): skipped\n", e.message);
+        return 0;
+    }
+    return 1;
+}
+
+static const double poissons[] = {0.0, 0.25, 0.28, 0.3, 0.45, 0.499, 0.1};
+
+/* A random contact of the given kind, mostly inside the domain. */
+static wrc_contact random_contact(test_rng *r, wrc_geometry_kind kind, int distinct_nu)
+{
+    wrc_contact c;
+    wrc_contact_init(&c);
+    c.load = rng_uniform(r, 1e3, 2e5);
+    c.young = rng_uniform(r, 0.5e11, 3e11);
+    c.poisson = poissons[(int)rng_uniform(r, 0, distinct_nu)];
+    c.shear = rng_uniform(r, 0, 1) < 0.3 ? rng_uniform(r, 2e10, 9e10) : 0.0;
+    c.friction = rng_uniform(r, 0, 1) < 0.1 ? 0.0 : rng_uniform(r, 0.05, 0.6);
+    c.xi = rng_uniform(r, -3e-3, 3e-3);
+    c.eta = rng_uniform(r, -3e-3, 3e-3);
+    c.phi = rng_uniform(r, -0.5, 0.5);
+    c.geometry.kind = kind;
+    if (kind == WRC_GEOMETRY_CURVATURES) {
+        c.geometry.curvature_a = rng_uniform(r, 0.3, 3);
+        c.geometry.curvature_b = c.geometry.curvature_a * rng_uniform(r, 0.05, 20);
+    } else if (kind == WRC_GEOMETRY_RADII) {
+        c.geometry.rolling_radius = rng_uniform(r, 0.3, 0.6);
+        double u = rng_uniform(r, 0, 1);
+        c.geometry.wheel_radius = u < 0.4 ? INFINITY : u < 0.7 ? rng_uniform(r, -2, -0.3)
+                                                                : rng_uniform(r, 0.5, 5);
+        c.geometry.rail_radius = rng_uniform(r, 0, 1) < 0.1 ? INFINITY : rng_uniform(r, 0.15, 0.5);
+    } else {
+        c.geometry.semi_axis_a = rng_uniform(r, 1e-3, 1e-2);
+        c.geometry.semi_axis_b = c.geometry.semi_axis_a * rng_uniform(r, 0.12, 8);
+    }
+    return c;
+}
+
+/* n contacts the fast test accepts: of one kind, or kinds mixed (kind < 0). */
+static void valid_batch(test_rng *r, int kind, int distinct_nu, size_t n, wrc_contact *c)
+{
+    for (size_t k = 0; k < n;) {
+        wrc_geometry_kind kk = kind >= 0 ? (wrc_geometry_kind)kind
+                                         : (wrc_geometry_kind)(int)rng_uniform(r, 0, 3);
+        c[k] = random_contact(r, kk, distinct_nu);
+        if (wrc__contact_in_domain(&c[k]))
+            k++;
+    }
+}
+
+static void assert_same_bits(const wrc_prepared *got, const wrc_prepared *want, size_t k)
+{
+    if (memcmp(got, want, sizeof *got) != 0) {
+        print_error("contact %zu: a %.17g/%.17g b %.17g/%.17g ts %.17g/%.17g cx %.17g/%.17g "
+                    "cs %.17g/%.17g c11 %.17g/%.17g\n", k, got->a, want->a, got->b, want->b,
+                    got->traction_scale, want->traction_scale, got->cx, want->cx, got->cs,
+                    want->cs, got->c11, want->c11);
+        fail();
+    }
+}
+
+enum { MAX_N = 150 };
+
+/* Batches of every size up to 70 and a few longer (blocks of 64 and their tails), of each
+ * kind and mixed, 1 to 7 values of nu (past the cache's 4 slots), both Hertz modes: the
+ * lanes' preparation against wrc__prepare() on each contact, bit for bit. */
+static void lanes_keep_the_scalar_bits(void **state)
+{
+    (void)state;
+    test_rng r = {test_seed("lanes_keep_the_scalar_bits", 15)};
+    static wrc_contact c[MAX_N];
+    static wrc_prepared got[MAX_N], want[MAX_N];
+    static wrc_checked g[MAX_N];
+    for (int mode = 0; mode < 2; mode++) {
+        wrc_config cfg;
+        if (!lanes_config(mode ? WRC_HERTZ_EXACT : WRC_HERTZ_TABLE, &cfg))
+            return;
+        size_t checked = 0;
+        for (int kind = -1; kind < 3; kind++)
+            for (size_t n = 1; n <= MAX_N; n += n < 70 ? 1 : 37) {
+                int distinct = 1 + (int)(n % 7);
+                valid_batch(&r, kind, distinct, n, c);
+                wrc_kalker_cache lanes_cache = {0}, scalar_cache = {0};
+                wrc__prepare_validated(&cfg, c, n, g, got, &lanes_cache);
+                for (size_t k = 0; k < n; k++)
+                    wrc__prepare(&cfg, &c[k], &want[k], &scalar_cache);
+                for (size_t k = 0; k < n; k++)
+                    assert_same_bits(&got[k], &want[k], k);
+                checked += n;
+            }
+        print_message("%s mode: %zu contacts, the same bits\n", mode ? "exact" : "table", checked);
+    }
+}
+
+/* A batch with refused contacts placed anywhere (each field the fast test reads, spoilt):
+ * the same first refused contact as wrc__first_refused(), the contacts before it prepared
+ * with the scalar bits, and a check-only pass (nothing kept) finding the same. */
+static void lanes_refuse_the_same_first_contact(void **state)
+{
+    (void)state;
+    test_rng r = {test_seed("lanes_refuse_the_same_first_contact", 16)};
+    wrc_config cfg;
+    if (!lanes_config(WRC_HERTZ_TABLE, &cfg))
+        return;
+    static wrc_contact c[MAX_N];
+    static wrc_prepared got[MAX_N], want[MAX_N];
+    static wrc_checked g[MAX_N];
+    for (int trial = 0; trial < 400; trial++) {
+        size_t n = 1 + (size_t)rng_uniform(&r, 0, 90);
+        valid_batch(&r, trial % 4 - 1, 3, n, c);
+        size_t bad = (size_t)rng_uniform(&r, 0, (double)n);
+        switch (trial % 8) {
+        case 0: c[bad].load = -1.0; break;
+        case 1: c[bad].poisson = NAN; break;
+        case 2: c[bad].xi = 11.0; break;
+        case 3: c[bad].friction = -0.1; break;
+        case 4: c[bad].geometry.kind = (wrc_geometry_kind)7; break;
+        case 5: c[bad].young = INFINITY; break;
+        case 6: /* an ellipse outside Kalker's table */
+            c[bad].geometry.kind = WRC_GEOMETRY_CURVATURES;
+            c[bad].geometry.curvature_a = 1.0;
+            c[bad].geometry.curvature_b = 200.0;
+            break;
+        default: /* semi-axes of ratio 20 */
+            c[bad].geometry.kind = WRC_GEOMETRY_SEMI_AXES;
+            c[bad].geometry.semi_axis_a = 1e-2;
+            c[bad].geometry.semi_axis_b = 5e-4;
+            break;
+        }
+        size_t scalar = wrc__first_refused(c, 0, n, g, n);
+        assert_int_equal(scalar, bad);
+        wrc_kalker_cache lanes_cache = {0}, scalar_cache = {0};
+        assert_int_equal(wrc__check_prepare(&cfg, c, 0, n, n, got, &lanes_cache), scalar);
+        assert_int_equal(wrc__check_prepare(&cfg, c, 0, n, 0, got, &lanes_cache), scalar);
+        for (size_t k = 0; k < bad; k++) {
+            wrc__prepare(&cfg, &c[k], &want[k], &scalar_cache);
+            assert_same_bits(&got[k], &want[k], k);
+        }
+        if (bad + 1 < n) /* resumed after it, as the serial batch does */
+            assert_int_equal(wrc__check_prepare(&cfg, c, bad + 1, n, n, got, &lanes_cache), n);
+    }
+}
+
+/* The lanes' cube root against cube_root.h's on every exponent of the doubles (both signs,
+ * zero, subnormals, infinities, NaN: libm's there) with random mantissas, bit for bit. */
+static void lanes_cube_root_is_the_scalar_one(void **state)
+{
+    (void)state;
+    test_rng r = {test_seed("lanes_cube_root_is_the_scalar_one", 17)};
+    double x[4], inv[4], out[4];
+    if (!wrc__cbrt_in_lanes(x, x, out)) {
+        print_message("no AVX2 here: skipped\n");
+        return;
+    }
+    size_t checked = 0;
+    for (int e = -1074; e <= 1024; e++)
+        for (int t = 0; t < 8; t++) {
+            for (int j = 0; j < 4; j++) {
+                double m = rng_uniform(&r, 1.0, 2.0);
+                x[j] = e == 1024 ? (t & 1 ? INFINITY : NAN) : ldexp(m, e);
+                if (t == 7 && j == 3)
+                    x[j] = -x[j];
+                if (t == 6 && j == 2)
+                    x[j] = 0.0;
+                inv[j] = 1.0 / x[j];
+            }
+            assert_true(wrc__cbrt_in_lanes(x, inv, out));
+            for (int j = 0; j < 4; j++) {
+                double want = wrc__cbrt_given_inverse(x[j], inv[j]);
+                if (memcmp(&out[j], &want, sizeof want) != 0) {
+                    print_error("cbrt(%a): lanes %a, scalar %a\n", x[j], out[j], want);
+                    fail();
+                }
+                checked++;
+            }
+        }
+    print_message("%zu cube roots, the same bits\n", checked);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(lanes_keep_the_scalar_bits),
+        cmocka_unit_test(lanes_refuse_the_same_first_contact),
+        cmocka_unit_test(lanes_cube_root_is_the_scalar_one),
+    };
+    return test_run_group("prepare_lanes", tests);
+}
