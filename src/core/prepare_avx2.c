@@ -164,8 +164,10 @@ static v4 semi_axes_verdict(const wrc_contact *const cp[4], lanes *l)
     return both(ok, in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX));
 }
 
-/* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]. */
-static inline v4 cbrt4(v4 x, v4 inv_x)
+/* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]
+ * where `anywhere` (else x must lie inside: c0^3 of a contact the fast test accepts lies
+ * in [WRC_HERTZ_SCALE_LO3, WRC_HERTZ_SCALE_HI3], far inside). */
+static inline v4 cbrt4(v4 x, v4 inv_x, int anywhere)
 {
     const __m256i bits = _mm256_castpd_si256(x);
     const __m256i t = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(2046));
@@ -189,8 +191,8 @@ static inline v4 cbrt4(v4 x, v4 inv_x)
     const v4 s = mul(sub(x, mul(mul(y, y), y)), inv_x);
     v4 root3 = add(y, mul(mul(y, s), add(set1(WRC_CBRT_S1),
                                          mul(s, add(set1(WRC_CBRT_S2), mul(s, set1(WRC_CBRT_S3)))))));
-    const int inside = _mm256_movemask_pd(both(ge(x, WRC_CBRT_LO), le(x, WRC_CBRT_HI)));
-    if (inside != 0xF) { /* never for a contact in the domain */
+    const int inside = anywhere ? _mm256_movemask_pd(both(ge(x, WRC_CBRT_LO), le(x, WRC_CBRT_HI))) : 0xF;
+    if (inside != 0xF) {
         double xs[4], out[4];
         _mm256_storeu_pd(xs, x);
         _mm256_storeu_pd(out, root3);
@@ -204,7 +206,7 @@ static inline v4 cbrt4(v4 x, v4 inv_x)
 
 void wrc__cbrt_lanes_avx2(const double x[4], const double inv_x[4], double out[4])
 {
-    _mm256_storeu_pd(out, cbrt4(_mm256_loadu_pd(x), _mm256_loadu_pd(inv_x)));
+    _mm256_storeu_pd(out, cbrt4(_mm256_loadu_pd(x), _mm256_loadu_pd(inv_x), 1));
 }
 
 /* hertz_table.h's m and n at the abscissa s. */
@@ -244,6 +246,7 @@ typedef struct ellipse_lanes {
     v4 a, b, kalker_g, inverse, root_ab; /* root_ab: sqrt(a b) */
 } ellipse_lanes;
 typedef struct group_state {
+    lanes l;      /* the contacts' members (the material's, for the last pass) */
     int kind;     /* the group's geometry kind; -1: done by the scalar path */
     int prepared; /* the lanes to prepare */
     v4 h;         /* G = (E or the given shear) / h */
@@ -267,7 +270,7 @@ static void hertz_ellipses(const wrc_config *cfg, group_state *s)
     const v4 mn = mul(m, n);
     const v4 inverse_mnh = dvd(set1(1.0), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
     s->e.kalker_g = dvd(n, m);
-    const v4 c0 = cbrt4(s->c0_cubed, s->inverse_c0_cubed);
+    const v4 c0 = cbrt4(s->c0_cubed, s->inverse_c0_cubed, 0);
     const v4 inverse_c0 = mul(mul(c0, c0), s->inverse_c0_cubed);
     s->e.a = mul(pick(s->major_along_x, m, n), c0);
     s->e.b = mul(pick(s->major_along_x, n, m), c0);
@@ -383,14 +386,15 @@ static void store_prepared(const v4 f[9], int lanes_out, wrc_prepared *p)
         const __m128d half[4] = {_mm256_castpd256_pd128(even), _mm256_castpd256_pd128(odd),
                                  _mm256_extractf128_pd(even, 1), _mm256_extractf128_pd(odd, 1)};
         for (int j = 0; j < 4; j++)
-            if (lanes_out >> j & 1)
+            if (lanes_out == 0xF || lanes_out >> j & 1)
                 _mm_storeu_pd(d[j] + m, half[j]);
     }
-    double c23[4];
-    _mm256_storeu_pd(c23, f[8]);
+    const __m128d c23_lo = _mm256_castpd256_pd128(f[8]), c23_hi = _mm256_extractf128_pd(f[8], 1);
+    const __m128d c23[4] = {c23_lo, _mm_unpackhi_pd(c23_lo, c23_lo), c23_hi,
+                            _mm_unpackhi_pd(c23_hi, c23_hi)};
     for (int j = 0; j < 4; j++)
-        if (lanes_out >> j & 1)
-            p[j].c23 = c23[j];
+        if (lanes_out == 0xF || lanes_out >> j & 1)
+            _mm_store_sd(&p[j].c23, c23[j]);
 }
 
 /* A group the lanes do not take (mixed or unknown geometry kinds, or fewer than 4
@@ -425,39 +429,36 @@ static int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
     s->prepared = 0;
     if (mixed)
         return scalar_group(cfg, c, 4, prepared, p, cache);
-    lanes l;
-    load_material(cp, &l);
+    lanes *l = &s->l;
+    load_material(cp, l);
     const int semi = kind == WRC_GEOMETRY_SEMI_AXES;
-    const v4 ok_lanes = both(material_ok(&l), semi ? semi_axes_verdict(cp, &l) : hertz_verdict(cp, kind, &l));
+    const v4 ok_lanes = both(material_ok(l), semi ? semi_axes_verdict(cp, l) : hertz_verdict(cp, kind, l));
     const int ok = _mm256_movemask_pd(ok_lanes);
     s->prepared = ok & ((1 << prepared) - 1);
     if (s->prepared) {
-        s->h = shear_divisor(&l);
+        s->h = shear_divisor(l);
         if (semi) {
-            semi_axes_ellipses(&l, s);
+            semi_axes_ellipses(l, s);
         } else {
-            s->c0_cubed = dvd(l.num, l.den);
-            s->inverse_c0_cubed = dvd(l.den, l.num);
+            s->c0_cubed = dvd(l->num, l->den);
+            s->inverse_c0_cubed = dvd(l->den, l->num);
             s->at = cfg->hertz_mode == WRC_HERTZ_EXACT
-                        ? l.cos_theta
-                        : _mm256_sqrt_pd(mul(set1(0.5), sub(set1(1.0), l.cos_theta)));
+                        ? l->cos_theta
+                        : _mm256_sqrt_pd(mul(set1(0.5), sub(set1(1.0), l->cos_theta)));
             /* the major axis lies along the direction of the smaller relative curvature */
-            s->major_along_x = _mm256_cmp_pd(l.A, l.B, _CMP_LE_OQ);
+            s->major_along_x = _mm256_cmp_pd(l->A, l->B, _CMP_LE_OQ);
         }
     }
     return 0xF & ~ok;
 }
 
 /* The last pass: Kalker's coefficients, the flexibilities, the prepared contacts. */
-static void last_pass(const wrc_contact *c, wrc_prepared *p, wrc_kalker_cache *cache,
-                      const group_state *s, double inverse_sum)
+static void last_pass(wrc_prepared *p, wrc_kalker_cache *cache, const group_state *s,
+                      double inverse_sum)
 {
-    const wrc_contact *const cp[4] = {&c[0], &c[1], &c[2], &c[3]};
-    lanes l;
-    load_material(cp, &l);
     v4 kc[3], f[9];
-    kalker_lanes(cache, &l, &s->e, s->prepared, kc);
-    flexibilities(&l, s, kc, inverse_sum, f);
+    kalker_lanes(cache, &s->l, &s->e, s->prepared, kc);
+    flexibilities(&s->l, s, kc, inverse_sum, f);
     store_prepared(f, s->prepared, p);
 }
 
@@ -484,7 +485,7 @@ static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_
             hertz_ellipses(cfg, &s[i]);
     for (size_t i = 0; i < g; i++)
         if (s[i].prepared)
-            last_pass(c + k + 4 * i, p + k + 4 * i, cache, &s[i], inverse_sum);
+            last_pass(p + k + 4 * i, cache, &s[i], inverse_sum);
     return refused_at;
 }
 
