@@ -241,7 +241,8 @@ static void exact_mn(v4 cos_theta, int want, v4 *m, v4 *n)
 }
 
 /* What a group carries between the passes: after the first, Hertz's inputs; after the
- * second, the ellipse and what the flexibilities divide by (prepare.c's ellipses()). */
+ * second, Hertz's coefficients and c0; after the third, the ellipse and what the
+ * flexibilities divide by (prepare.c's ellipses()). */
 typedef struct ellipse_lanes {
     v4 a, b, kalker_g, inverse, root_ab; /* root_ab: sqrt(a b) */
 } ellipse_lanes;
@@ -251,6 +252,7 @@ typedef struct group_state {
     int prepared; /* the lanes to prepare */
     v4 h;         /* G = (E or the given shear) / h */
     v4 c0_cubed, inverse_c0_cubed, at, major_along_x; /* at: the table's abscissa, or cos */
+    v4 m, n, c0;                                      /* Hertz's coefficients and scale */
     ellipse_lanes e;
 } group_state;
 
@@ -259,18 +261,24 @@ static inline v4 shear_divisor(const lanes *l)
     return pick(gt(l->shear, 0.0), set1(1.0), mul(set1(2.0), add(set1(1.0), l->poisson)));
 }
 
-/* Hertz's ellipse from the first pass's inputs. */
-static void hertz_ellipses(const wrc_config *cfg, group_state *s)
+/* Hertz's m and n (the table's or the exact ones) and c0, from the first pass's inputs:
+ * two independent chains. */
+static void hertz_coefficients(const wrc_config *cfg, group_state *s)
 {
-    v4 m, n;
     if (cfg->hertz_mode == WRC_HERTZ_EXACT)
-        exact_mn(s->at, s->prepared, &m, &n);
+        exact_mn(s->at, s->prepared, &s->m, &s->n);
     else
-        table_mn(s->at, &m, &n);
+        table_mn(s->at, &s->m, &s->n);
+    s->c0 = cbrt4(s->c0_cubed, s->inverse_c0_cubed, 0);
+}
+
+/* Hertz's ellipse and what the flexibilities divide by, from m, n and c0. */
+static void hertz_ellipses(group_state *s)
+{
+    const v4 m = s->m, n = s->n, c0 = s->c0;
     const v4 mn = mul(m, n);
     const v4 inverse_mnh = dvd(set1(1.0), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
     s->e.kalker_g = dvd(n, m);
-    const v4 c0 = cbrt4(s->c0_cubed, s->inverse_c0_cubed, 0);
     const v4 inverse_c0 = mul(mul(c0, c0), s->inverse_c0_cubed);
     s->e.a = mul(pick(s->major_along_x, m, n), c0);
     s->e.b = mul(pick(s->major_along_x, n, m), c0);
@@ -482,7 +490,10 @@ static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_
     }
     for (size_t i = 0; i < g; i++)
         if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
-            hertz_ellipses(cfg, &s[i]);
+            hertz_coefficients(cfg, &s[i]);
+    for (size_t i = 0; i < g; i++)
+        if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
+            hertz_ellipses(&s[i]);
     for (size_t i = 0; i < g; i++)
         if (s[i].prepared)
             last_pass(p + k + 4 * i, cache, &s[i], inverse_sum);
