@@ -20,7 +20,7 @@ _Static_assert(offsetof(wrc_contact, load) == 0 && offsetof(wrc_contact, shear) 
                    offsetof(wrc_contact, friction) == 32 && offsetof(wrc_contact, phi) == 56 &&
                    offsetof(wrc_contact, geometry) == 64,
                "wrc_contact's material and creepages: 8 doubles from offset 0");
-_Static_assert(offsetof(wrc_geometry, curvature_a) == 8 && offsetof(wrc_geometry, rolling_radius) == 24 &&
+_Static_assert(offsetof(wrc_geometry, curvature_a) == 8 && offsetof(wrc_geometry, curvature_b) == 16 && offsetof(wrc_geometry, rolling_radius) == 24 &&
                    offsetof(wrc_geometry, wheel_radius) == 32 && offsetof(wrc_geometry, rail_radius) == 40 &&
                    offsetof(wrc_geometry, semi_axis_a) == 48 && offsetof(wrc_geometry, semi_axis_b) == 56,
                "wrc_geometry: 7 doubles after the kind");
@@ -106,16 +106,16 @@ static inline v4 inverse_radius(v4 r)
     return pick(_mm256_cmp_pd(m, set1(INFINITY), _CMP_EQ_OQ), _mm256_setzero_pd(), q);
 }
 
-/* curvatures_in_domain's test for radii, before the curvatures' own range. */
-static inline v4 radii_curvatures(const v4 g[7], lanes *l)
+/* curvatures_in_domain's test for radii, before the curvatures' own range; r: the rolling,
+ * wheel and rail radii. */
+static inline v4 radii_curvatures(const v4 r[3], lanes *l)
 {
-    /* g: the geometry's doubles after its kind (curvature_a .. semi_axis_b) */
-    const v4 kw = inverse_radius(g[3]), krail = inverse_radius(g[4]);
-    l->A = mul(set1(0.5), dvd(set1(1.0), g[2]));
+    const v4 kw = inverse_radius(r[1]), krail = inverse_radius(r[2]);
+    l->A = mul(set1(0.5), dvd(set1(1.0), r[0]));
     l->B = mul(set1(0.5), sub(krail, kw));
     const v4 akr = vabs(krail), akw = vabs(kw);
     const v4 larger = pick(_mm256_cmp_pd(akr, akw, _CMP_GT_OQ), akr, akw);
-    v4 ok = both(in(g[2], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(g[4], 0.0));
+    v4 ok = both(in(r[0], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(r[2], 0.0));
     ok = both(ok, _mm256_cmp_pd(l->B, l->B, _CMP_ORD_Q));
     const v4 cancels = _mm256_cmp_pd(mul(set1(2.0), l->B), mul(set1(WRC_RADII_CANCELLATION), larger),
                                      _CMP_LT_OQ);
@@ -125,17 +125,14 @@ static inline v4 radii_curvatures(const v4 g[7], lanes *l)
 /* The rest of contact_verdict for curvatures or radii: the lanes that pass. */
 static v4 hertz_verdict(const wrc_contact *const cp[4], int kind, lanes *l)
 {
-    v4 g[8];
-    load_members(cp, 72, g);     /* curvature_a, curvature_b, rolling, wheel */
-    load_members(cp, 96, g + 4); /* wheel, rail, semi_a, semi_b */
-    g[4] = g[5];                 /* g[k]: the geometry's double k + 1 (rail at 4) */
-    v4 ok;
+    v4 g[4], ok;
     if (kind == WRC_GEOMETRY_CURVATURES) {
+        load_members(cp, 72, g); /* curvature_a, curvature_b, rolling, wheel */
         l->A = g[0];
         l->B = g[1];
-        ok = set1(0.0);
-        ok = _mm256_cmp_pd(ok, ok, _CMP_EQ_OQ); /* all lanes */
+        ok = _mm256_castsi256_pd(_mm256_set1_epi64x(-1)); /* all lanes */
     } else {
+        load_members(cp, 88, g); /* rolling, wheel, rail, semi_a */
         ok = radii_curvatures(g, l);
     }
     ok = both(ok, both(in(l->A, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX),
