@@ -355,9 +355,10 @@ static void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_
     load_pairs(rows, i, &lo[0], &lo[1]);
     load_pairs(rows + 2, i, &lo[2], &hi[0]);
     load_pairs(rows + 4, i, &hi[1], &hi[2]);
-    const v4 w_zero = _mm256_cmp_pd(w, _mm256_setzero_pd(), _CMP_EQ_OQ);
-    for (int k = 0; k < 3; k++) /* wrc__kalker_lerp */
-        c[k] = pick(w_zero, lo[k], add(lo[k], mul(w, sub(hi[k], lo[k]))));
+    /* wrc__kalker_lerp, whose w == 0 ? lo : lo + w (hi - lo) is lo + w (hi - lo) bit for
+     * bit: the table's entries are positive and finite, so at w = 0 that is lo + 0 */
+    for (int k = 0; k < 3; k++)
+        c[k] = add(lo[k], mul(w, sub(hi[k], lo[k])));
 }
 
 /* The flexibilities folded into the slips (flexibilities() of prepare.c): the prepared
@@ -434,13 +435,16 @@ static int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
     s->prepared = 0;
     if (mixed)
         return scalar_group(cfg, c, 4, prepared, p, cache);
-    lanes *l = &s->l;
+    lanes group_lanes, *l = &group_lanes; /* only the material's members are kept */
     load_material(cp, l);
     const int semi = kind == WRC_GEOMETRY_SEMI_AXES;
     const v4 ok_lanes = both(material_ok(l), semi ? semi_axes_verdict(cp, l) : hertz_verdict(cp, kind, l));
     const int ok = _mm256_movemask_pd(ok_lanes);
     s->prepared = ok & ((1 << prepared) - 1);
     if (s->prepared) {
+        s->l.load = l->load, s->l.young = l->young, s->l.poisson = l->poisson;
+        s->l.shear = l->shear, s->l.friction = l->friction, s->l.xi = l->xi;
+        s->l.eta = l->eta, s->l.phi = l->phi;
         s->h = shear_divisor(l);
         if (semi) {
             semi_axes_ellipses(l, s);
