@@ -126,11 +126,11 @@ static void lanes_refuse_the_same_first_contact(void **state)
     static wrc_contact c[MAX_N];
     static wrc_prepared got[MAX_N], want[MAX_N];
     static wrc_checked g[MAX_N];
-    for (int trial = 0; trial < 400; trial++) {
+    for (int trial = 0; trial < 600; trial++) {
         size_t n = 1 + (size_t)rng_uniform(&r, 0, 90);
         valid_batch(&r, trial % 4 - 1, 3, n, c);
         size_t bad = (size_t)rng_uniform(&r, 0, (double)n);
-        switch (trial % 8) {
+        switch (trial % 12) {
         case 0: c[bad].load = -1.0; break;
         case 1: c[bad].poisson = NAN; break;
         case 2: c[bad].xi = 11.0; break;
@@ -141,6 +141,14 @@ static void lanes_refuse_the_same_first_contact(void **state)
             c[bad].geometry.kind = WRC_GEOMETRY_CURVATURES;
             c[bad].geometry.curvature_a = 1.0;
             c[bad].geometry.curvature_b = 200.0;
+            break;
+        case 8: /* radii: a NaN wheel radius, a zero rolling radius, a conformal pair */
+        case 9:
+        case 10:
+            c[bad].geometry.kind = WRC_GEOMETRY_RADII;
+            c[bad].geometry.rolling_radius = trial % 12 == 9 ? 0.0 : 0.46;
+            c[bad].geometry.wheel_radius = trial % 12 == 8 ? NAN : 0.3001;
+            c[bad].geometry.rail_radius = 0.3;
             break;
         default: /* semi-axes of ratio 20 */
             c[bad].geometry.kind = WRC_GEOMETRY_SEMI_AXES;

@@ -115,8 +115,8 @@ static inline v4 radii_curvatures(const v4 r[3], lanes *l)
     l->B = mul(set1(0.5), sub(krail, kw));
     const v4 akr = vabs(krail), akw = vabs(kw);
     const v4 larger = pick(_mm256_cmp_pd(akr, akw, _CMP_GT_OQ), akr, akw);
-    v4 ok = both(in(r[0], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(r[2], 0.0));
-    ok = both(ok, _mm256_cmp_pd(l->B, l->B, _CMP_ORD_Q));
+    /* (a NaN B, which the scalar test refuses by isnan, fails the caller's range test) */
+    const v4 ok = both(in(r[0], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(r[2], 0.0));
     const v4 cancels = _mm256_cmp_pd(mul(set1(2.0), l->B), mul(set1(WRC_RADII_CANCELLATION), larger),
                                      _CMP_LT_OQ);
     return _mm256_andnot_pd(cancels, ok);
