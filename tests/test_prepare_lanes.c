@@ -25,7 +25,7 @@ static int lanes_config(wrc_hertz_mode mode, wrc_config *cfg)
     return 1;
 }
 
-static const double poissons[] = {0.0, 0.25, 0.28, 0.3, 0.45, 0.499, 0.1};
+static const double poissons[] = {0.0, 0.25, 0.28, 0.3, 0.45, 0.499, 0.1, 0.2, 0.22, 0.26, 0.33};
 
 /* A random contact of the given kind, mostly inside the domain. */
 static wrc_contact random_contact(test_rng *r, wrc_geometry_kind kind, int distinct_nu)
@@ -83,7 +83,7 @@ static void assert_same_bits(const wrc_prepared *got, const wrc_prepared *want, 
 enum { MAX_N = 150 };
 
 /* Batches of every size up to 70 and a few longer (blocks of 64 and their tails), of each
- * kind and mixed, 1 to 7 values of nu (past the cache's 4 slots), both Hertz modes: the
+ * kind and mixed, 1 to 11 values of nu (past the cache's 8 slots), both Hertz modes: the
  * lanes' preparation against wrc__prepare() on each contact, bit for bit. */
 static void lanes_keep_the_scalar_bits(void **state)
 {
@@ -99,7 +99,7 @@ static void lanes_keep_the_scalar_bits(void **state)
         size_t checked = 0;
         for (int kind = -1; kind < 3; kind++)
             for (size_t n = 1; n <= MAX_N; n += n < 70 ? 1 : 37) {
-                int distinct = 1 + (int)(n % 7);
+                int distinct = 1 + (int)(n % 11);
                 valid_batch(&r, kind, distinct, n, c);
                 wrc_kalker_cache lanes_cache = {0}, scalar_cache = {0};
                 wrc__prepare_validated(&cfg, c, n, g, got, &lanes_cache);

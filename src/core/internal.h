@@ -53,7 +53,7 @@ void wrc__kalker_lookup_g(int branch, double g, double poisson, wrc_creep_coeffi
  * batch alternating a few materials does not rebuild them: the same bits, fewer
  * operations. The rows in use are rows[current] (fpgaemu reads them); setting valid to 0
  * empties the cache. */
-#define WRC_KALKER_SLOTS 4
+#define WRC_KALKER_SLOTS 8
 typedef struct wrc_kalker_cache {
     int valid;
     double poisson; /* the nu of rows[current] */
