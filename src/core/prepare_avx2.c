@@ -29,28 +29,44 @@ _Static_assert(offsetof(wrc_prepared, cy) == 32 && offsetof(wrc_prepared, c23) =
 
 typedef __m256d v4;
 
-static inline v4 set1(double x) { return _mm256_set1_pd(x); }
-static inline v4 add(v4 a, v4 b) { return _mm256_add_pd(a, b); }
-static inline v4 sub(v4 a, v4 b) { return _mm256_sub_pd(a, b); }
-static inline v4 mul(v4 a, v4 b) { return _mm256_mul_pd(a, b); }
-static inline v4 dvd(v4 a, v4 b) { return _mm256_div_pd(a, b); }
-static inline v4 both(v4 a, v4 b) { return _mm256_and_pd(a, b); }
-static inline v4 pick(v4 mask, v4 yes, v4 no) { return _mm256_blendv_pd(no, yes, mask); }
-static inline v4 vabs(v4 v) { return _mm256_andnot_pd(set1(-0.0), v); }
-static inline v4 ge(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GE_OQ); }
-static inline v4 le(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_LE_OQ); }
-static inline v4 gt(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GT_OQ); }
-static inline v4 in(v4 v, double lo, double hi) { return both(ge(v, lo), le(v, hi)); }
-static inline v4 zero_or_in(v4 v, double lo, double hi)
+/* Every helper inlined, and the short loops over lanes and members unrolled, whatever the
+ * optimisation level, so that their vectors stay in registers (gcc 12 at -O2 kept such
+ * loops, and their arrays in memory: 35 % slower than -O3). */
+#if defined(__GNUC__)
+#define LANES static inline __attribute__((always_inline))
+#else
+#define LANES static inline
+#endif
+#if defined(__clang__)
+#define UNROLLED _Pragma("clang loop unroll(full)")
+#elif defined(__GNUC__)
+#define UNROLLED _Pragma("GCC unroll 8")
+#else
+#define UNROLLED
+#endif
+
+LANES v4 set1(double x) { return _mm256_set1_pd(x); }
+LANES v4 add(v4 a, v4 b) { return _mm256_add_pd(a, b); }
+LANES v4 sub(v4 a, v4 b) { return _mm256_sub_pd(a, b); }
+LANES v4 mul(v4 a, v4 b) { return _mm256_mul_pd(a, b); }
+LANES v4 dvd(v4 a, v4 b) { return _mm256_div_pd(a, b); }
+LANES v4 both(v4 a, v4 b) { return _mm256_and_pd(a, b); }
+LANES v4 pick(v4 mask, v4 yes, v4 no) { return _mm256_blendv_pd(no, yes, mask); }
+LANES v4 vabs(v4 v) { return _mm256_andnot_pd(set1(-0.0), v); }
+LANES v4 ge(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GE_OQ); }
+LANES v4 le(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_LE_OQ); }
+LANES v4 gt(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GT_OQ); }
+LANES v4 in(v4 v, double lo, double hi) { return both(ge(v, lo), le(v, hi)); }
+LANES v4 zero_or_in(v4 v, double lo, double hi)
 {
     return _mm256_or_pd(_mm256_cmp_pd(v, _mm256_setzero_pd(), _CMP_EQ_OQ), in(v, lo, hi));
 }
 /* truncation of a v >= 0 (as (int) v, which the scalar path then adds back as double) */
-static inline v4 trunc4(v4 v) { return _mm256_round_pd(v, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC); }
+LANES v4 trunc4(v4 v) { return _mm256_round_pd(v, _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC); }
 
 /* Two doubles at base + at[j] for each lane j, as two vectors: first[j] = base[at[j]],
  * second[j] = base[at[j] + 1]. Loads and shuffles: a gather costs more here (Zen 1). */
-static inline void load_pairs(const double *base, const int at[4], v4 *first, v4 *second)
+LANES void load_pairs(const double *base, const int at[4], v4 *first, v4 *second)
 {
     const v4 x = _mm256_set_m128d(_mm_loadu_pd(base + at[2]), _mm_loadu_pd(base + at[0]));
     const v4 y = _mm256_set_m128d(_mm_loadu_pd(base + at[3]), _mm_loadu_pd(base + at[1]));
@@ -59,7 +75,7 @@ static inline void load_pairs(const double *base, const int at[4], v4 *first, v4
 }
 
 /* Lane indices from exact small integers held as doubles. */
-static inline void lane_indices(v4 at, int out[4])
+LANES void lane_indices(v4 at, int out[4])
 {
     _mm_storeu_si128((__m128i *)(void *)out, _mm256_cvttpd_epi32(at));
 }
@@ -67,11 +83,13 @@ static inline void lane_indices(v4 at, int out[4])
 /* The 4 doubles at byte offset `at` of each of 4 contacts, transposed: out[i] holds
  * member i of the 4 lanes. By pairs of 128-bit loads (a 256-bit lane-crossing shuffle
  * costs 8 micro-ops on Zen 1). */
-static inline void load_members(const wrc_contact *const cp[4], size_t at, v4 out[4])
+LANES void load_members(const wrc_contact *const cp[4], size_t at, v4 out[4])
 {
     const double *d[4];
+    UNROLLED
     for (int j = 0; j < 4; j++)
         d[j] = (const double *)(const void *)((const char *)cp[j] + at);
+    UNROLLED
     for (int h = 0; h < 2; h++) {
         const v4 x = _mm256_set_m128d(_mm_loadu_pd(d[2] + 2 * h), _mm_loadu_pd(d[0] + 2 * h));
         const v4 y = _mm256_set_m128d(_mm_loadu_pd(d[3] + 2 * h), _mm_loadu_pd(d[1] + 2 * h));
@@ -88,7 +106,7 @@ typedef struct lanes {
 } lanes;
 
 /* contact_verdict's first test: the material, friction and creepages. */
-static inline v4 material_ok(const lanes *l)
+LANES v4 material_ok(const lanes *l)
 {
     v4 ok = both(in(l->load, WRC_LOAD_MIN, WRC_LOAD_MAX), in(l->young, WRC_YOUNG_MIN, WRC_YOUNG_MAX));
     ok = both(ok, both(ge(l->poisson, 0.0), _mm256_cmp_pd(l->poisson, set1(0.5), _CMP_LT_OQ)));
@@ -99,7 +117,7 @@ static inline v4 material_ok(const lanes *l)
 }
 
 /* validate.c's inverse_radius: 1/R, 0 for an infinite R, NaN outside the range. */
-static inline v4 inverse_radius(v4 r)
+LANES v4 inverse_radius(v4 r)
 {
     const v4 m = vabs(r);
     v4 q = pick(in(m, WRC_RADIUS_MIN, WRC_RADIUS_MAX), dvd(set1(1.0), r), set1(NAN));
@@ -108,7 +126,7 @@ static inline v4 inverse_radius(v4 r)
 
 /* curvatures_in_domain's test for radii, before the curvatures' own range; r: the rolling,
  * wheel and rail radii. */
-static inline v4 radii_curvatures(const v4 r[3], lanes *l)
+LANES v4 radii_curvatures(const v4 r[3], lanes *l)
 {
     const v4 kw = inverse_radius(r[1]), krail = inverse_radius(r[2]);
     l->A = mul(set1(0.5), dvd(set1(1.0), r[0]));
@@ -123,7 +141,7 @@ static inline v4 radii_curvatures(const v4 r[3], lanes *l)
 }
 
 /* The rest of contact_verdict for curvatures or radii: the lanes that pass. */
-static v4 hertz_verdict(const wrc_contact *const cp[4], int kind, lanes *l)
+LANES v4 hertz_verdict(const wrc_contact *const cp[4], int kind, lanes *l)
 {
     v4 g[4], ok;
     if (kind == WRC_GEOMETRY_CURVATURES) {
@@ -147,7 +165,7 @@ static v4 hertz_verdict(const wrc_contact *const cp[4], int kind, lanes *l)
 }
 
 /* contact_verdict for given semi-axes. */
-static v4 semi_axes_verdict(const wrc_contact *const cp[4], lanes *l)
+LANES v4 semi_axes_verdict(const wrc_contact *const cp[4], lanes *l)
 {
     v4 g[4];
     load_members(cp, 96, g); /* wheel, rail, semi_a, semi_b */
@@ -164,7 +182,7 @@ static v4 semi_axes_verdict(const wrc_contact *const cp[4], lanes *l)
 /* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]
  * where `anywhere` (else x must lie inside: c0^3 of a contact the fast test accepts lies
  * in [WRC_HERTZ_SCALE_LO3, WRC_HERTZ_SCALE_HI3], far inside). */
-static inline v4 cbrt4(v4 x, v4 inv_x, int anywhere)
+LANES v4 cbrt4(v4 x, v4 inv_x, int anywhere)
 {
     const __m256i bits = _mm256_castpd_si256(x);
     const __m256i t = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(2046));
@@ -207,7 +225,7 @@ void wrc__cbrt_lanes_avx2(const double x[4], const double inv_x[4], double out[4
 }
 
 /* hertz_table.h's m and n at the abscissa s. */
-static inline void table_mn(v4 s, v4 *m, v4 *n)
+LANES void table_mn(v4 s, v4 *m, v4 *n)
 {
     const v4 u = mul(sub(s, set1(wrc__hertz_table_start)), set1(wrc__hertz_table_inverse_step));
     const double last = (double)(wrc__hertz_table_count - 2);
@@ -253,14 +271,14 @@ typedef struct group_state {
     ellipse_lanes e;
 } group_state;
 
-static inline v4 shear_divisor(const lanes *l)
+LANES v4 shear_divisor(const lanes *l)
 {
     return pick(gt(l->shear, 0.0), set1(1.0), mul(set1(2.0), add(set1(1.0), l->poisson)));
 }
 
 /* Hertz's m and n (the table's or the exact ones) and c0, from the first pass's inputs:
  * two independent chains. */
-static void hertz_coefficients(const wrc_config *cfg, group_state *s)
+LANES void hertz_coefficients(const wrc_config *cfg, group_state *s)
 {
     if (cfg->hertz_mode == WRC_HERTZ_EXACT)
         exact_mn(s->at, s->prepared, &s->m, &s->n);
@@ -270,7 +288,7 @@ static void hertz_coefficients(const wrc_config *cfg, group_state *s)
 }
 
 /* Hertz's ellipse and what the flexibilities divide by, from m, n and c0. */
-static void hertz_ellipses(group_state *s)
+LANES void hertz_ellipses(group_state *s)
 {
     const v4 m = s->m, n = s->n, c0 = s->c0;
     const v4 mn = mul(m, n);
@@ -283,7 +301,7 @@ static void hertz_ellipses(group_state *s)
     s->e.root_ab = mul(root_mn, c0);
 }
 
-static void semi_axes_ellipses(const lanes *l, group_state *s)
+LANES void semi_axes_ellipses(const lanes *l, group_state *s)
 {
     const v4 a = l->semi_a, b = l->semi_b, a_le_b = _mm256_cmp_pd(a, b, _CMP_LE_OQ);
     s->e.a = a;
@@ -295,7 +313,7 @@ static void semi_axes_ellipses(const lanes *l, group_state *s)
 }
 
 /* The material members of the group's contacts. */
-static inline void load_material(const wrc_contact *const cp[4], lanes *l)
+LANES void load_material(const wrc_contact *const cp[4], lanes *l)
 {
     v4 m[8];
     load_members(cp, 0, m);
@@ -305,7 +323,7 @@ static inline void load_material(const wrc_contact *const cp[4], lanes *l)
 }
 
 /* The offset in cache->rows of each lane's nu, and the lanes of `want` it does not hold. */
-static inline int kalker_slots(const wrc_kalker_cache *cache, v4 nu, int want, v4 *offset)
+LANES int kalker_slots(const wrc_kalker_cache *cache, v4 nu, int want, v4 *offset)
 {
     v4 found = _mm256_setzero_pd(), at = _mm256_setzero_pd();
     const int used = cache->valid ? cache->used : 0; /* an invalid cache holds none */
@@ -321,7 +339,7 @@ static inline int kalker_slots(const wrc_kalker_cache *cache, v4 nu, int want, v
 /* Kalker's coefficients of the lanes in `want` (prepare.c's flexibilities() lookup): the
  * rows from the cache by loads, or lane by lane through wrc__kalker_cache_use where a nu
  * is new to it, in contact order as the scalar loop goes. */
-static void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_lanes *e,
+LANES void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_lanes *e,
                          int want, v4 c[3])
 {
     const v4 branch = _mm256_cmp_pd(e->a, e->b, _CMP_GT_OQ);
@@ -357,13 +375,14 @@ static void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_
     load_pairs(rows + 4, i, &hi[1], &hi[2]);
     /* wrc__kalker_lerp, whose w == 0 ? lo : lo + w (hi - lo) is lo + w (hi - lo) bit for
      * bit: the table's entries are positive and finite, so at w = 0 that is lo + 0 */
+    UNROLLED
     for (int k = 0; k < 3; k++)
         c[k] = add(lo[k], mul(w, sub(hi[k], lo[k])));
 }
 
 /* The flexibilities folded into the slips (flexibilities() of prepare.c): the prepared
  * contact's 9 members, a vector each. */
-static void flexibilities(const lanes *l, const group_state *s, const v4 c[3],
+LANES void flexibilities(const lanes *l, const group_state *s, const v4 c[3],
                           double inverse_sum, v4 out[9])
 {
     const ellipse_lanes *e = &s->e;
@@ -382,15 +401,18 @@ static void flexibilities(const lanes *l, const group_state *s, const v4 c[3],
 
 /* The 9 members' vectors written to the prepared contacts of the lanes in `lanes_out`:
  * members in pairs, unpacked to (contact 0, 2) and (1, 3) and stored by halves. */
-static void store_prepared(const v4 f[9], int lanes_out, wrc_prepared *p)
+LANES void store_prepared(const v4 f[9], int lanes_out, wrc_prepared *p)
 {
     double *d[4];
+    UNROLLED
     for (int j = 0; j < 4; j++)
         d[j] = &p[j].a;
+    UNROLLED
     for (int m = 0; m < 8; m += 2) {
         const v4 even = _mm256_unpacklo_pd(f[m], f[m + 1]), odd = _mm256_unpackhi_pd(f[m], f[m + 1]);
         const __m128d half[4] = {_mm256_castpd256_pd128(even), _mm256_castpd256_pd128(odd),
                                  _mm256_extractf128_pd(even, 1), _mm256_extractf128_pd(odd, 1)};
+        UNROLLED
         for (int j = 0; j < 4; j++)
             if (lanes_out == 0xF || lanes_out >> j & 1)
                 _mm_storeu_pd(d[j] + m, half[j]);
@@ -398,6 +420,7 @@ static void store_prepared(const v4 f[9], int lanes_out, wrc_prepared *p)
     const __m128d c23_lo = _mm256_castpd256_pd128(f[8]), c23_hi = _mm256_extractf128_pd(f[8], 1);
     const __m128d c23[4] = {c23_lo, _mm_unpackhi_pd(c23_lo, c23_lo), c23_hi,
                             _mm_unpackhi_pd(c23_hi, c23_hi)};
+    UNROLLED
     for (int j = 0; j < 4; j++)
         if (lanes_out == 0xF || lanes_out >> j & 1)
             _mm_store_sd(&p[j].c23, c23[j]);
@@ -422,13 +445,14 @@ static int scalar_group(const wrc_config *cfg, const wrc_contact *c, int count, 
 /* The first pass on 4 contacts: the fast test, and Hertz's inputs (c0^3, its inverse and
  * the table's abscissa) or the given ellipse. Returns the lanes it refuses; s->prepared:
  * those passing below `prepared`. */
-static int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
+LANES int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
                       wrc_prepared *p, wrc_kalker_cache *cache, group_state *s)
 {
     const int kind = (int)c[0].geometry.kind;
     int mixed = kind != WRC_GEOMETRY_CURVATURES && kind != WRC_GEOMETRY_RADII &&
                 kind != WRC_GEOMETRY_SEMI_AXES;
     const wrc_contact *const cp[4] = {&c[0], &c[1], &c[2], &c[3]};
+    UNROLLED
     for (int j = 1; j < 4; j++)
         mixed |= (int)c[j].geometry.kind != kind;
     s->kind = mixed ? -1 : kind;
@@ -462,7 +486,7 @@ static int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
 }
 
 /* The last pass: Kalker's coefficients, the flexibilities, the prepared contacts. */
-static void last_pass(wrc_prepared *p, wrc_kalker_cache *cache, const group_state *s,
+LANES void last_pass(wrc_prepared *p, wrc_kalker_cache *cache, const group_state *s,
                       double inverse_sum)
 {
     v4 kc[3], f[9];
