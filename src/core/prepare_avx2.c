@@ -20,9 +20,13 @@ _Static_assert(offsetof(wrc_contact, load) == 0 && offsetof(wrc_contact, shear) 
                    offsetof(wrc_contact, friction) == 32 && offsetof(wrc_contact, phi) == 56 &&
                    offsetof(wrc_contact, geometry) == 64,
                "wrc_contact's material and creepages: 8 doubles from offset 0");
-_Static_assert(offsetof(wrc_geometry, curvature_a) == 8 && offsetof(wrc_geometry, curvature_b) == 16 && offsetof(wrc_geometry, rolling_radius) == 24 &&
-                   offsetof(wrc_geometry, wheel_radius) == 32 && offsetof(wrc_geometry, rail_radius) == 40 &&
-                   offsetof(wrc_geometry, semi_axis_a) == 48 && offsetof(wrc_geometry, semi_axis_b) == 56,
+_Static_assert(offsetof(wrc_geometry, curvature_a) == 8 &&
+                   offsetof(wrc_geometry, curvature_b) == 16 &&
+                   offsetof(wrc_geometry, rolling_radius) == 24 &&
+                   offsetof(wrc_geometry, wheel_radius) == 32 &&
+                   offsetof(wrc_geometry, rail_radius) == 40 &&
+                   offsetof(wrc_geometry, semi_axis_a) == 48 &&
+                   offsetof(wrc_geometry, semi_axis_b) == 56,
                "wrc_geometry: 7 doubles after the kind");
 _Static_assert(offsetof(wrc_prepared, cy) == 32 && offsetof(wrc_prepared, c23) == 64,
                "wrc_prepared: 9 doubles");
@@ -108,7 +112,8 @@ typedef struct lanes {
 /* contact_verdict's first test: the material, friction and creepages. */
 LANES v4 material_ok(const lanes *l)
 {
-    v4 ok = both(in(l->load, WRC_LOAD_MIN, WRC_LOAD_MAX), in(l->young, WRC_YOUNG_MIN, WRC_YOUNG_MAX));
+    v4 ok = both(in(l->load, WRC_LOAD_MIN, WRC_LOAD_MAX),
+                 in(l->young, WRC_YOUNG_MIN, WRC_YOUNG_MAX));
     ok = both(ok, both(ge(l->poisson, 0.0), _mm256_cmp_pd(l->poisson, set1(0.5), _CMP_LT_OQ)));
     ok = both(ok, both(zero_or_in(l->shear, WRC_SHEAR_MIN, WRC_SHEAR_MAX),
                        zero_or_in(l->friction, WRC_FRICTION_MIN, WRC_FRICTION_MAX)));
@@ -135,8 +140,8 @@ LANES v4 radii_curvatures(const v4 r[3], lanes *l)
     const v4 larger = pick(_mm256_cmp_pd(akr, akw, _CMP_GT_OQ), akr, akw);
     /* (a NaN B, which the scalar test refuses by isnan, fails the caller's range test) */
     const v4 ok = both(in(r[0], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(r[2], 0.0));
-    const v4 cancels = _mm256_cmp_pd(mul(set1(2.0), l->B), mul(set1(WRC_RADII_CANCELLATION), larger),
-                                     _CMP_LT_OQ);
+    const v4 cancels = _mm256_cmp_pd(mul(set1(2.0), l->B),
+                                     mul(set1(WRC_RADII_CANCELLATION), larger), _CMP_LT_OQ);
     return _mm256_andnot_pd(cancels, ok);
 }
 
@@ -189,8 +194,8 @@ LANES v4 cbrt4(v4 x, v4 inv_x, int anywhere)
     /* t / 3 as (t 43691) >> 17: 3 * 43691 = 2^17 + 1, exact for t < 2^17 (t <= 4093) */
     const __m256i q = _mm256_srli_epi64(_mm256_mul_epu32(t, _mm256_set1_epi64x(43691)), 17);
     const __m256i r = _mm256_sub_epi64(t, _mm256_add_epi64(q, _mm256_add_epi64(q, q)));
-    const __m256i m_bits = _mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi64x(0x000FFFFFFFFFFFFFll)),
-                                           _mm256_set1_epi64x(0x3FF0000000000000ll));
+    const __m256i mantissa = _mm256_and_si256(bits, _mm256_set1_epi64x(0x000FFFFFFFFFFFFFll));
+    const __m256i m_bits = _mm256_or_si256(mantissa, _mm256_set1_epi64x(0x3FF0000000000000ll));
     const v4 m = _mm256_castsi256_pd(m_bits), scale = _mm256_castsi256_pd(_mm256_slli_epi64(q, 52));
     const v4 u = sub(mul(set1(2.0), m), set1(3.0)), u2 = mul(u, u);
     const v4 p = add(add(set1(WRC_CBRT_P0), mul(set1(WRC_CBRT_P1), u)),
@@ -204,9 +209,10 @@ LANES v4 cbrt4(v4 x, v4 inv_x, int anywhere)
                               _mm256_set1_epi64x(~((1ll << 36) - 1))); /* 17 bits, rounded */
     const v4 y = _mm256_castsi256_pd(y_bits);
     const v4 s = mul(sub(x, mul(mul(y, y), y)), inv_x);
-    v4 root3 = add(y, mul(mul(y, s), add(set1(WRC_CBRT_S1),
-                                         mul(s, add(set1(WRC_CBRT_S2), mul(s, set1(WRC_CBRT_S3)))))));
-    const int inside = anywhere ? _mm256_movemask_pd(both(ge(x, WRC_CBRT_LO), le(x, WRC_CBRT_HI))) : 0xF;
+    const v4 series = add(set1(WRC_CBRT_S1), mul(s, add(set1(WRC_CBRT_S2), mul(s, set1(WRC_CBRT_S3)))));
+    v4 root3 = add(y, mul(mul(y, s), series));
+    const int inside =
+        anywhere ? _mm256_movemask_pd(both(ge(x, WRC_CBRT_LO), le(x, WRC_CBRT_HI))) : 0xF;
     if (inside != 0xF) {
         double xs[4], out[4];
         _mm256_storeu_pd(xs, x);
@@ -409,7 +415,8 @@ LANES void store_prepared(const v4 f[9], int lanes_out, wrc_prepared *p)
         d[j] = &p[j].a;
     UNROLLED
     for (int m = 0; m < 8; m += 2) {
-        const v4 even = _mm256_unpacklo_pd(f[m], f[m + 1]), odd = _mm256_unpackhi_pd(f[m], f[m + 1]);
+        const v4 even = _mm256_unpacklo_pd(f[m], f[m + 1]);
+        const v4 odd = _mm256_unpackhi_pd(f[m], f[m + 1]);
         const __m128d half[4] = {_mm256_castpd256_pd128(even), _mm256_castpd256_pd128(odd),
                                  _mm256_extractf128_pd(even, 1), _mm256_extractf128_pd(odd, 1)};
         UNROLLED
@@ -462,7 +469,8 @@ LANES int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
     lanes group_lanes, *l = &group_lanes; /* only the material's members are kept */
     load_material(cp, l);
     const int semi = kind == WRC_GEOMETRY_SEMI_AXES;
-    const v4 ok_lanes = both(material_ok(l), semi ? semi_axes_verdict(cp, l) : hertz_verdict(cp, kind, l));
+    const v4 ok_lanes =
+        both(material_ok(l), semi ? semi_axes_verdict(cp, l) : hertz_verdict(cp, kind, l));
     const int ok = _mm256_movemask_pd(ok_lanes);
     s->prepared = ok & ((1 << prepared) - 1);
     if (s->prepared) {
