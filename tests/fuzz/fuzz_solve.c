@@ -38,6 +38,33 @@ static void decode_options(fuzz_in *in, wrc_options *o, wrc_fpgaemu_config *desi
     }
 }
 
+/* The preparation in AVX2 lanes (src/core/prepare_avx2.c) on the batch: the same first
+ * refused contact as the scalar fast test, and the scalar path's bits on those before it
+ * (nothing to check where the CPU or the build has no lanes). */
+static void lanes_agree(const wrc_contact *c, size_t n, wrc_hertz_mode mode)
+{
+    enum { MAX = 4 };
+    wrc_options o;
+    wrc_options_init(&o);
+    o.kernel = WRC_KERNEL_AVX2;
+    o.hertz_mode = mode == WRC_HERTZ_EXACT ? WRC_HERTZ_EXACT : WRC_HERTZ_TABLE;
+    wrc_config cfg;
+    if (n > MAX || wrc__config_from_options(&o, NULL, &cfg, NULL) != WRC_OK ||
+        !wrc__prepare_in_lanes(&cfg))
+        return;
+    wrc_checked g[MAX];
+    wrc_prepared got[MAX], want;
+    wrc_kalker_cache lanes_cache = {0}, scalar_cache = {0};
+    size_t first = wrc__first_refused(c, 0, n, g, 0);
+    if (wrc__check_prepare(&cfg, c, 0, n, n, got, &lanes_cache) != first)
+        fuzz_fail("the preparation's lanes and the scalar fast test refuse different contacts");
+    for (size_t k = 0; k < first; k++) {
+        wrc__prepare(&cfg, &c[k], &want, &scalar_cache);
+        if (memcmp(&got[k], &want, sizeof want) != 0)
+            fuzz_fail("the preparation's lanes and the scalar path give different bits");
+    }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     fuzz_in in = {data, size};
@@ -68,6 +95,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (fast != (wrc__validate_contact_detailed(&cfg, &c[k], k, NULL) == WRC_OK))
             fuzz_fail("validation's fast path and its detailed checks disagree");
     }
+    lanes_agree(c, n, o.hertz_mode);
     wrc_result r[MAX_BATCH], sentinel[MAX_BATCH];
     memset(r, 0xa5, sizeof r);
     memcpy(sentinel, r, sizeof r);
