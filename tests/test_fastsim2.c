@@ -273,6 +273,63 @@ static void tractions_within_bound(void **state)
     }
 }
 
+/* slip_point against the condition it solves: (a + p) x (v - p) = 0 with |p| = g, p on the
+ * side of w = a + v (p . w > 0), on random slipping steps (|v| > g, a within the bound,
+ * turned by up to 0.5 rad); and its limits: a parallel to v gives g v / |v|, and a step
+ * that reverses (v . w <= 0) FASTSIM's direction v / |v|. Bounds: the products and sums
+ * are a dozen roundings of 2^-53 each; the residual p x w - c does not depend on tau's
+ * error (n x w = |w|^2), so it is a few roundings of the terms a x v and g |w|:
+ * 1e-14 (about 45 roundings) of |a||v| + g (|a| + |v|); |p| / g - 1 is c^2 + tau^2 over
+ * |w|^2 g^2 rounded, the same 1e-14. */
+static void slip_point_solves_condition(void **state)
+{
+    (void)state;
+    test_rng rng = {20261214};
+    for (int k = 0; k < 1000; k++) {
+        const double g = rng_uniform(&rng, 0.5, 2.0), th = rng_uniform(&rng, -3.1, 3.1);
+        const double A = g * rng_uniform(&rng, 0.5, 1.0), V = g * rng_uniform(&rng, 1.001, 1.5);
+        const double ph = th + rng_uniform(&rng, -0.5, 0.5);
+        const double ax = A * cos(th), ay = A * sin(th), vx = V * cos(ph), vy = V * sin(ph);
+        double ux, uy;
+        slip_point(ax, ay, vx, vy, g, 1.0 / g, &ux, &uy);
+        const double px = g * ux, py = g * uy, wx = ax + vx, wy = ay + vy;
+        const double res = (ax + px) * (vy - py) - (ay + py) * (vx - px);
+        assert_true(fabs(res) <= 1e-14 * (A * V + g * (A + V)));
+        assert_close(hypot(px, py), g, 1e-14, 0);
+        assert_true(px * wx + py * wy > 0.0);
+    }
+    double ux, uy; /* a parallel to v: along v */
+    slip_point(0.6, 0.8, 1.2, 1.6, 1.5, 1.0 / 1.5, &ux, &uy);
+    assert_close(ux, 0.6, 1e-15, 0);
+    assert_close(uy, 0.8, 1e-15, 0);
+    slip_point(-3.0, -4.0, 0.6, 0.8, 0.5, 2.0, &ux, &uy); /* v . (a + v) < 0: v / |v| */
+    assert_close(ux, 0.6, 1e-15, 0);
+    assert_close(uy, 0.8, 1e-15, 0);
+}
+
+/* edge_ratio(e) against int_0^e sqrt(s (2 - s)) ds / (e sqrt(e (2 - e))), the integral by
+ * s = e t^2 as 2 e^1.5 int_0^1 t^2 sqrt(2 - e t^2) dt (smooth: Simpson's rule, 4000
+ * intervals, error below 1e-14), for e in (0, 1]. Bound: the series' tail from e^9 on,
+ * c_(k+1) / c_k < 1/2 (k >= 1), so below c_9 e^9 / (1 - e/2) with c_9 = 128/969969, over
+ * the ratio's least value 2/3; plus 1e-14 for the quadrature and rounding. */
+static void edge_ratio_series(void **state)
+{
+    (void)state;
+    for (int k = 1; k <= 100; k++) {
+        const double e = k / 100.0;
+        enum { N = 4000 };
+        double sum = 0.0;
+        for (int j = 0; j <= N; j++) {
+            const double t = (double)j / N, f = t * t * sqrt(2.0 - e * t * t);
+            sum += f * (j == 0 || j == N ? 1.0 : j % 2 ? 4.0 : 2.0);
+        }
+        const double integral = 2.0 * e * sqrt(e) * sum / (3.0 * N);
+        const double exact = integral / (e * sqrt(e * (2.0 - e)));
+        const double tail = 128.0 / 969969.0 * pow(e, 9) / (1.0 - 0.5 * e) / (2.0 / 3.0);
+        assert_close(edge_ratio(e), exact, tail + 1e-14, 0);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -281,6 +338,8 @@ int main(void)
         cmocka_unit_test(spin_second_order),
         cmocka_unit_test(tractions_within_bound),
         cmocka_unit_test(adhesion_sums_closed_form),
+        cmocka_unit_test(slip_point_solves_condition),
+        cmocka_unit_test(edge_ratio_series),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

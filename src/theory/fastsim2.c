@@ -4,6 +4,10 @@
 
 #include "fastsim2_cell.h"
 
+#ifdef WRC_COUNT_DIVIDER
+_Thread_local unsigned long long wrc__fastsim2_sqrt_lanes, wrc__fastsim2_div_lanes;
+#endif
+
 size_t wrc__fastsim2_tables_doubles(int grid_x, int grid_y)
 {
     return 8 * (size_t)(grid_x + 1) + (size_t)grid_y + 4 * (size_t)(grid_y + WRC_FASTSIM2_ROW_PAD);

@@ -65,4 +65,11 @@ void wrc__fastsim2_row(const wrc_config *cfg, const wrc_fastsim2_tables *t,
 void wrc__fastsim2(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_prepared *p,
                    wrc_result *out, double *px, double *py, unsigned char *slip);
 
+#ifdef WRC_COUNT_DIVIDER
+/* The diagnostic build: the lanes whose square roots and divisions FASTSIM2's lanes kernel
+ * executed on this thread (VW a vector operation, wasted lanes included), as
+ * wrc__divider_lanes counts the fast FASTSIM kernel's; bench kernels prices them. */
+extern _Thread_local unsigned long long wrc__fastsim2_sqrt_lanes, wrc__fastsim2_div_lanes;
+#endif
+
 #endif

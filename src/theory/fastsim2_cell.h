@@ -94,25 +94,31 @@ static inline double crossing(const row_state *s, wrc_bound bound, double u0, do
  * step (the trapezoidal rule: (a + p) parallel to v - p, with a the traction where the
  * step starts and v = a - dx c the adhering candidate) instead of at its end (FASTSIM:
  * p parallel to v, the implicit Euler rule, first order where spin turns the traction).
- * One Newton step in the angle d from FASTSIM's direction e = v/|v|: e + d e' normalised
- * (|e + d e'|^2 = 1 + d^2), so that |p| = g holds to rounding. The unit direction is
- * returned in (ux, uy), the traction is g times it. */
+ * Solved exactly: (a + p) x (v - p) = a x v + p x w with w = a + v, so p lies on the line
+ * p x w = v x a and on the circle |p| = g: p = (c n + tau w) / |w|^2 with c = v x a,
+ * n = (w_y, -w_x) and tau = sqrt(g^2 |w|^2 - c^2), the root with p . w > 0 (for a parallel
+ * to v it is g v / |v|). One square root and one division, neither waiting for the other
+ * (a Newton step in the angle from v / |v|, used before, took two roots in a chain and a
+ * division, and met the condition to second order only). Where v . w <= 0 or the line
+ * misses the circle, FASTSIM's direction v / |v|. The unit direction p / g is returned in
+ * (ux, uy) (inv_g = 1 / g), the traction is g times it, so |p| = g holds to rounding. */
 static inline void slip_point(double ax, double ay, double vx, double vy, double g, double inv_g,
-                       double *ux, double *uy)
+                              double *ux, double *uy)
 {
-    /* With V = |v|, e = v/V and e' = (-e_y, e_x): f = cross(a, v)(1 - g/V) and
-     * f' = (g/V) v.(v + a), and the rotated direction f' e + f e' is, times V^2/g,
-     * r = (v.(v + a)) v + cross(a, v)(V/g - 1) v': one square root, one division, and the
-     * normalisation (a second root and division) */
-    const double V = sqrt(vx * vx + vy * vy);
-    const double dot = vx * (vx + ax) + vy * (vy + ay);
-    const int turn = dot > 0.0 && g > 0.0; /* else FASTSIM's direction e */
-    const double cr = turn ? (ax * vy - ay * vx) * (V * inv_g - 1.0) : 0.0;
-    const double rx = (turn ? dot : 1.0) * vx - cr * vy;
-    const double ry = (turn ? dot : 1.0) * vy + cr * vx;
-    const double inv = 1.0 / sqrt(rx * rx + ry * ry);
-    *ux = rx * inv;
-    *uy = ry * inv;
+    const double wx = ax + vx, wy = ay + vy;
+    const double c = vx * ay - vy * ax;
+    const double ww = wx * wx + wy * wy;
+    const double dot = vx * wx + vy * wy;
+    const double q = g * g * ww - c * c;
+    if (dot > 0.0 && g > 0.0 && q > 0.0) {
+        const double tau = sqrt(q), sc = inv_g / ww;
+        *ux = (c * wy + tau * wx) * sc;
+        *uy = (tau * wy - c * wx) * sc;
+    } else {
+        const double inv = 1.0 / sqrt(vx * vx + vy * vy);
+        *ux = vx * inv;
+        *uy = vy * inv;
+    }
 }
 
 /* The cell's integral of the traction, from its leading (p0) to trailing point (p1). */
@@ -137,14 +143,33 @@ static inline double edge_integral(double e)
            (2.0 / 3.0 - e * (0.1 + e * (1.0 / 112.0 + e * (1.0 / 576.0 + e * (5.0 / 11264.0)))));
 }
 
+/* The elliptic bound's integral over the last e before the trailing edge divided by the
+ * bound where it starts, edge_integral(e) / sqrt(e (2 - e)) = int_0^e sqrt(s (2 - s)) ds /
+ * sqrt(e (2 - e)), over e: its Taylor series sum c_k e^k, c_k = 2/3, 1/15, 1/35, 4/315,
+ * 4/693, 8/3003, 8/6435, 64/109395, 64/230945 (c_(k+1) / c_k -> 1/2), through e^8 in
+ * Estrin's form. Relative error (against the closed form, tests/test_fastsim2.c) 1e-10 at
+ * e = 0.2 (the trailing cell at 10 cells), 5e-7 at 0.5, 3e-4 at 1, each below
+ * edge_integral's own. No root and no division: the trailing cell's slip part needs no
+ * |q| (q lies on the bound, |q| = k rowf sqrt(e (2 - e))). Here e <= 2 / grid_x <= 1. */
+static inline double edge_ratio(double e)
+{
+    const double e2 = e * e, e4 = e2 * e2;
+    const double a0 = 2.0 / 3.0 + e * (1.0 / 15.0), a1 = 1.0 / 35.0 + e * (4.0 / 315.0);
+    const double a2 = 4.0 / 693.0 + e * (8.0 / 3003.0), a3 = 8.0 / 6435.0 + e * (64.0 / 109395.0);
+    const double b0 = a0 + a1 * e2, b1 = a2 + a3 * e2;
+    return b0 + (b1 + e4 * (64.0 / 230945.0)) * e4;
+}
+
 /* The slip part of a cell that begins to slip at xc: the bound's integral between u_c and
- * u_1, along the mean direction of the tractions q and p at its ends. Next to an edge under
- * the elliptic bound the trapezoidal rule underestimates the square root's integral from
- * its zero by a quarter, an error that does not shrink with the cell (at small creepage the
- * trailing slip zone is smaller than a cell; at large creepage the leading cell slips
- * almost whole); the parabolic bound is integrated exactly wherever slip begins. */
+ * u_1, along the mean direction of the tractions q and p at its ends (|q| = gq, the bound
+ * at the crossing, |p| = g). Next to an edge under the elliptic bound the trapezoidal rule
+ * underestimates the square root's integral from its zero by a quarter, an error that does
+ * not shrink with the cell (at small creepage the trailing slip zone is smaller than a
+ * cell; at large creepage the leading cell slips almost whole); the parabolic bound is
+ * integrated exactly wherever slip begins. */
 static inline void edge_slip(cell_sum *c, const row_state *s, double uc, double u1, double xc,
-                      double x1, double qx, double qy, double px, double py)
+                             double x1, double gq, double g, double qx, double qy, double px,
+                             double py)
 {
     double integral;
     if (s->parabolic) /* a polynomial: exact */
@@ -152,7 +177,7 @@ static inline void edge_slip(cell_sum *c, const row_state *s, double uc, double 
     else
         integral = u1 < 0.0 ? edge_integral(1.0 + uc) - edge_integral(1.0 + u1)
                             : edge_integral(1.0 - u1) - edge_integral(1.0 - uc);
-    const double gsum = sqrt(qx * qx + qy * qy) + sqrt(px * px + py * py);
+    const double gsum = gq + g;
     if (!(gsum > 0.0))
         return;
     const double f = s->k * s->rowf * s->ay * integral / gsum;
@@ -164,17 +189,23 @@ static inline void edge_slip(cell_sum *c, const row_state *s, double uc, double 
 
 /* The slip part of the trailing cell (u1 = -1), where the bound and so the new traction p
  * are 0: edge_slip() with edge_integral(0) = 0 and |p| = 0, so without p's direction (the
- * same sums: adding p's zeros changes no bit but a zero's sign). */
+ * same sums: adding p's zeros changes no bit but a zero's sign). Elliptic: the integral
+ * over |q| = k rowf sqrt(e (2 - e)) (e = 1 + uc) is ay e edge_ratio(e); parabolic: over
+ * |q| = gq, the crossing's bound. */
 static inline void trailing_slip(cell_sum *c, const row_state *s, double uc, double xc,
-                                 double x1, double qx, double qy)
+                                 double x1, double gq, double qx, double qy)
 {
-    const double integral = s->parabolic ? col_primitive(WRC_BOUND_PARABOLIC, uc) -
-                                               col_primitive(WRC_BOUND_PARABOLIC, -1.0)
-                                         : edge_integral(1.0 + uc);
-    const double gsum = sqrt(qx * qx + qy * qy);
-    if (!(gsum > 0.0))
-        return;
-    const double f = s->k * s->rowf * s->ay * integral / gsum;
+    double f;
+    if (s->parabolic) {
+        if (!(gq > 0.0))
+            return;
+        const double integral = col_primitive(WRC_BOUND_PARABOLIC, uc) -
+                                col_primitive(WRC_BOUND_PARABOLIC, -1.0);
+        f = s->k * s->rowf * s->ay * integral / gq;
+    } else {
+        const double e = 1.0 + uc;
+        f = s->ay * e * edge_ratio(e);
+    }
     const double fx = f * qx, fy = f * qy;
     c->fx += fx;
     c->fy += fy;
@@ -223,16 +254,20 @@ static inline void cell_enter(const wrc_fastsim2_tables *t, const row_state *s, 
     const double uc = t->xr[i - 1] - tc * t->two_inv_m;
     trapezoid(c, tc * s->dx, x0, xc, s->y, w->px, w->py, qx, qy);
     c->adhered += tc * s->dx;
+    /* |q|: the bound where the crossing put q (the parabolic one as crossing() takes it,
+     * linear over the cell) */
+    const double gq = w->g + tc * (h->g - w->g);
     if (i == t->grid_x) {
         *nx = *ny = w->ux = w->uy = 0.0;
-        trailing_slip(c, s, uc, xc, x1, qx, qy);
+        trailing_slip(c, s, uc, xc, x1, gq, qx, qy);
         return;
     }
     slip_point(qx, qy, h->hx, h->hy, h->g, s->inv_k * t->inv_col[i], &w->ux, &w->uy);
     *nx = h->g * w->ux;
     *ny = h->g * w->uy;
     if (i == 1 || s->parabolic)
-        edge_slip(c, s, uc, t->xr[i], xc, x1, qx, qy, *nx, *ny);
+        edge_slip(c, s, uc, t->xr[i], xc, x1, s->parabolic ? gq : sqrt(qx * qx + qy * qy), h->g,
+                  qx, qy, *nx, *ny);
     else
         trapezoid(c, (1.0 - tc) * s->dx, xc, x1, s->y, qx, qy, *nx, *ny);
 }

@@ -21,6 +21,15 @@
  *   its own short forms, as the scalar row's;
  * - a row without friction (f = 0) is the scalar row's, computed by it. */
 
+/* the diagnostic build (WRC_COUNT_DIVIDER): the lanes the divider works for, square roots
+ * and divisions, VW a vector operation (fastsim2.h) */
+#ifdef WRC_COUNT_DIVIDER
+#define F2_COUNT_DIVIDER(roots, divisions) \
+    (wrc__fastsim2_sqrt_lanes += (roots) * VW, wrc__fastsim2_div_lanes += (divisions) * VW)
+#else
+#define F2_COUNT_DIVIDER(roots, divisions) ((void)0)
+#endif
+
 #define F2_CAT_(a, b) a##b
 #define F2_CAT(a, b) F2_CAT_(a, b)
 #define F2_FN(x) F2_CAT(NAME, x)
@@ -119,6 +128,7 @@ F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_pre
     const V k3 = VMUL(VMUL(VMUL(dx, dx), dx), VSET1(1.0 / 12.0));
     K->k = VBLEND(one, kk, live), K->kr = VBLEND(one, kr, live);
     K->invk = VBLEND(one, VDIV(one, kr), live);
+    F2_COUNT_DIVIDER(0, 1);
     K->dpx = VAND(live, VMUL(ndx, cx));
     K->dpy0 = VAND(live, VMUL(ndx, cy));
     K->dpy1ay = VMUL(VAND(live, VMUL(ndx, VMUL(cs, VSET1(0.5)))), ay);
@@ -166,30 +176,42 @@ F2_FN(_settle)(const F2_FN(_rowc) * K, F2_FN(_walk) * W, V x, V fresh)
 }
 
 /* slip_point for every lane: the unit direction (ux, uy) of the traction at a slipping
- * point, from the traction a where the step starts and the candidate v. */
+ * point, from the traction a where the step starts and the candidate v. FASTSIM's
+ * direction v / |v|, slip_point's rare case, is computed only where a lane of `active`
+ * needs it. */
 static inline __attribute__((always_inline)) void
-F2_FN(_dir)(V ax, V ay, V vx, V vy, V g, V inv_g, V *ux, V *uy)
+F2_FN(_dir)(V ax, V ay, V vx, V vy, V g, V inv_g, V active, V *ux, V *uy)
 {
     const V zero = VSET1(0), one = VSET1(1);
-    const V len = VSQRT(VADD(VMUL(vx, vx), VMUL(vy, vy)));
-    const V dot = VADD(VMUL(vx, VADD(vx, ax)), VMUL(vy, VADD(vy, ay)));
-    const V turn = VAND(VGT(dot, zero), VGT(g, zero));
-    const V cr = VAND(turn, VMUL(VSUB(VMUL(ax, vy), VMUL(ay, vx)), VSUB(VMUL(len, inv_g), one)));
-    const V ts = VBLEND(one, dot, turn);
-    const V rx = VSUB(VMUL(ts, vx), VMUL(cr, vy)), ry = VADD(VMUL(ts, vy), VMUL(cr, vx));
-    const V inv = VDIV(one, VSQRT(VADD(VMUL(rx, rx), VMUL(ry, ry))));
-    *ux = VMUL(rx, inv);
-    *uy = VMUL(ry, inv);
+    const V wx = VADD(ax, vx), wy = VADD(ay, vy);
+    const V c = VSUB(VMUL(vx, ay), VMUL(vy, ax));
+    const V ww = VADD(VMUL(wx, wx), VMUL(wy, wy));
+    const V dot = VADD(VMUL(vx, wx), VMUL(vy, wy));
+    const V q = VSUB(VMUL(VMUL(g, g), ww), VMUL(c, c));
+    const V ok = VAND(VAND(VGT(dot, zero), VGT(g, zero)), VGT(q, zero));
+    /* the other lanes' operands made harmless (no root of a negative, no 0 / 0) */
+    const V tau = VSQRT(VAND(ok, q)), sc = VDIV(inv_g, VBLEND(one, ww, ok));
+    F2_COUNT_DIVIDER(1, 1);
+    *ux = VMUL(VADD(VMUL(c, wy), VMUL(tau, wx)), sc);
+    *uy = VMUL(VSUB(VMUL(tau, wy), VMUL(c, wx)), sc);
+    const V fall = F2_ANDNOT(ok, active);
+    if (VANY(fall)) {
+        const V vv = VADD(VMUL(vx, vx), VMUL(vy, vy));
+        const V inv = VDIV(one, VSQRT(VBLEND(one, vv, fall)));
+        F2_COUNT_DIVIDER(1, 1);
+        *ux = VBLEND(*ux, VMUL(vx, inv), fall);
+        *uy = VBLEND(*uy, VMUL(vy, inv), fall);
+    }
 }
 
 /* Slip throughout the cell (cell_step's second branch) for every lane of a vector: the
  * new unit direction (nux, nuy) and the cell's integral (bfx, bfy). */
 static inline __attribute__((always_inline)) void
 F2_FN(_slip)(const F2_FN(_rowc) * K, const F2_FN(_walk) * W, V hx, V hy, V g, V inv_col,
-             V inv_pair, V colw, V *nux, V *nuy, V *bfx, V *bfy)
+             V inv_pair, V colw, V active, V *nux, V *nuy, V *bfx, V *bfy)
 {
     const V one = VSET1(1);
-    F2_FN(_dir)(W->px, W->py, hx, hy, g, VMUL(K->invk, inv_col), nux, nuy);
+    F2_FN(_dir)(W->px, W->py, hx, hy, g, VMUL(K->invk, inv_col), active, nux, nuy);
     const V ddx = VSUB(W->ux, *nux), ddy = VSUB(W->uy, *nuy), ip = VMUL(K->invk, inv_pair);
     const V qq = VMUL(VMUL(VMUL(VMUL(W->g, g), VADD(VMUL(ddx, ddx), VMUL(ddy, ddy))), ip), ip);
     const V series = VADD(one, VMUL(qq, VADD(VSET1(0.5), VMUL(VSET1(0.375), qq))));
@@ -223,9 +245,12 @@ F2_FN(_crossing)(const F2_FN(_rowc) * K, int parabolic, V u0, V du, V g0, V g1, 
     const V dn = VGT(zero, B);
     const V num = VBLEND(VMUL(VSET1(-2.0), C), VADD(VSUB(zero, B), disc), dn);
     V t = VDIV(num, VBLEND(VADD(B, disc), VMUL(two, A), dn));
+    F2_COUNT_DIVIDER(1, 1);
     const V tiny = VAND(VGT(VSET1(1e-300), A), VGT(A, VSET1(-1e-300)));
-    if (VANY(tiny)) /* A = 0: F is linear in t (rare: a division saved) */
+    if (VANY(tiny)) { /* A = 0: F is linear in t (rare: a division saved) */
         t = VBLEND(t, VBLEND(one, VDIV(VSUB(zero, C), B), VOR(VGT(B, zero), VGT(zero, B))), tiny);
+        F2_COUNT_DIVIDER(0, 1);
+    }
     t = VBLEND(zero, t, VGT(t, zero));
     return VBLEND(one, t, VGT(one, t));
 }
@@ -238,7 +263,20 @@ static inline __attribute__((always_inline)) V F2_FN(_edge_integral)(V e)
     const V poly = VSUB(VSET1(2.0 / 3.0),
                         VMUL(e, VADD(VSET1(0.1), VMUL(e, VADD(VSET1(1.0 / 112.0),
                                                                VMUL(e, tail))))));
+    F2_COUNT_DIVIDER(1, 0);
     return VMUL(VMUL(VMUL(VSET1(1.41421356237309505), e), VSQRT(e)), poly);
+}
+
+/* edge_ratio() for every lane. */
+static inline __attribute__((always_inline)) V F2_FN(_edge_ratio)(V e)
+{
+    const V e2 = VMUL(e, e), e4 = VMUL(e2, e2);
+    const V a0 = VADD(VSET1(2.0 / 3.0), VMUL(e, VSET1(1.0 / 15.0)));
+    const V a1 = VADD(VSET1(1.0 / 35.0), VMUL(e, VSET1(4.0 / 315.0)));
+    const V a2 = VADD(VSET1(4.0 / 693.0), VMUL(e, VSET1(8.0 / 3003.0)));
+    const V a3 = VADD(VSET1(8.0 / 6435.0), VMUL(e, VSET1(64.0 / 109395.0)));
+    const V b0 = VADD(a0, VMUL(a1, e2)), b1 = VADD(a2, VMUL(a3, e2));
+    return VADD(b0, VMUL(VADD(b1, VMUL(e4, VSET1(64.0 / 230945.0))), e4));
 }
 
 /* The trapezoid of a cell part of length len from (xa, pa) to (xb, pb), added to f. */
@@ -254,8 +292,8 @@ F2_FN(_trapezoid)(V *fx, V *fy, V *mz, V len, V xa, V xb, V y, V pax, V pay, V p
 
 /* The slip part of a cell that begins to slip at (uc, xc): edge_slip() for every lane. */
 static inline __attribute__((always_inline)) void
-F2_FN(_edge_slip)(const F2_FN(_rowc) * K, int parabolic, double u1s, V uc, V xc, V x1, V qx,
-                  V qy, V px, V py, V *fx, V *fy, V *mz)
+F2_FN(_edge_slip)(const F2_FN(_rowc) * K, int parabolic, double u1s, V uc, V xc, V x1, V gq,
+                  V g, V qx, V qy, V px, V py, V *fx, V *fy, V *mz)
 {
     const V one = VSET1(1), third = VSET1(1.0 / 3.0), u1 = VSET1(u1s), zero = VSET1(0);
     V integral;
@@ -266,10 +304,9 @@ F2_FN(_edge_slip)(const F2_FN(_rowc) * K, int parabolic, double u1s, V uc, V xc,
         integral = VSUB(F2_FN(_edge_integral)(VADD(one, uc)), F2_FN(_edge_integral)(VADD(one, u1)));
     else
         integral = VSUB(F2_FN(_edge_integral)(VSUB(one, u1)), F2_FN(_edge_integral)(VSUB(one, uc)));
-    const V gsum = VADD(VSQRT(VADD(VMUL(qx, qx), VMUL(qy, qy))),
-                        VSQRT(VADD(VMUL(px, px), VMUL(py, py))));
-    const V on = VGT(gsum, zero);
-    const V f = VDIV(VMUL(VMUL(K->kr, K->ay), integral), gsum);
+    const V gsum = VADD(gq, g), on = VGT(gsum, zero);
+    const V f = VDIV(VMUL(VMUL(K->kr, K->ay), integral), VBLEND(one, gsum, on));
+    F2_COUNT_DIVIDER(0, 1);
     const V efx = VMUL(f, VADD(qx, px)), efy = VMUL(f, VADD(qy, py));
     *fx = VBLEND(*fx, VADD(*fx, efx), on);
     *fy = VBLEND(*fy, VADD(*fy, efy), on);
@@ -291,13 +328,21 @@ F2_FN(_enter)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K, const F2_FN(
     const V qx = VADD(old->px, VMUL(tc, K->dpx)), qy = VADD(old->py, VMUL(tc, dpy));
     const V xc = VSUB(x0, VMUL(tc, K->dx));
     V ux, uy;
-    F2_FN(_dir)(qx, qy, hx, hy, g, VMUL(K->invk, VSET1(t->inv_col[i])), &ux, &uy);
+    F2_FN(_dir)(qx, qy, hx, hy, g, VMUL(K->invk, VSET1(t->inv_col[i])), enter, &ux, &uy);
     const V nx = VMUL(g, ux), ny = VMUL(g, uy);
     V fx = old->fx, fy = old->fy, mz = old->mz;
     F2_FN(_trapezoid)(&fx, &fy, &mz, VMUL(tc, K->dx), x0, xc, K->y, old->px, old->py, qx, qy);
     if (i == 1 || parabolic) {
         const V uc = VSUB(VSET1(t->xr[i - 1]), VMUL(tc, VSET1(t->two_inv_m)));
-        F2_FN(_edge_slip)(K, parabolic, t->xr[i], uc, xc, x1, qx, qy, nx, ny, &fx, &fy, &mz);
+        V gq; /* |q| as cell_enter takes it */
+        if (parabolic) {
+            gq = VADD(old->g, VMUL(tc, VSUB(g, old->g)));
+        } else {
+            gq = VSQRT(VADD(VMUL(qx, qx), VMUL(qy, qy)));
+            F2_COUNT_DIVIDER(1, 0);
+        }
+        F2_FN(_edge_slip)(K, parabolic, t->xr[i], uc, xc, x1, gq, g, qx, qy, nx, ny, &fx, &fy,
+                          &mz);
     } else {
         F2_FN(_trapezoid)(&fx, &fy, &mz, VMUL(VSUB(one, tc), K->dx), xc, x1, K->y, qx, qy, nx,
                           ny);
@@ -364,7 +409,7 @@ F2_FN(_through)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K, F2_FN(_wal
     const V s = h->slips;
     V nux, nuy, bfx, bfy;
     F2_FN(_slip)(K, W, h->hx, h->hy, h->g, VSET1(t->inv_col[i]), VSET1(t->inv_pair[i - 1]),
-                 VSET1(t->colw[i - 1]), &nux, &nuy, &bfx, &bfy);
+                 VSET1(t->colw[i - 1]), VAND(s, W->slipping), &nux, &nuy, &bfx, &bfy);
     const V bmz = VADD(W->mz, VSUB(VMUL(VMUL(VSET1(0.5), h->xs), bfy), VMUL(K->y, bfx)));
     W->px = VBLEND(h->hx, VMUL(h->g, nux), s);
     W->py = VBLEND(h->hy, VMUL(h->g, nuy), s);
@@ -453,13 +498,19 @@ F2_FN(_trail_enter)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K,
     const V xc = VSUB(h->x0, VMUL(tc, K->dx)), uc = VSUB(u0, VMUL(tc, du));
     V efx = W->fx, efy = W->fy, emz = W->mz;
     F2_FN(_trapezoid)(&efx, &efy, &emz, VMUL(tc, K->dx), h->x0, xc, K->y, W->px, W->py, qx, qy);
-    const V third = VSET1(1.0 / 3.0), m1 = VSET1(-1.0);
-    const V integral = parabolic ? VSUB(VSUB(uc, VMUL(VMUL(VMUL(uc, uc), uc), third)),
-                                        VSUB(m1, VMUL(VMUL(VMUL(m1, m1), m1), third)))
-                                 : F2_FN(_edge_integral)(VADD(VSET1(1.0), uc));
-    const V gsum = VSQRT(VADD(VMUL(qx, qx), VMUL(qy, qy)));
-    const V on = VAND(enter, VGT(gsum, VSET1(0))); /* else the slip part adds nothing */
-    const V sl = VDIV(VMUL(VMUL(K->kr, K->ay), integral), gsum);
+    V sl, on = enter; /* trailing_slip's factor, and where the slip part adds to the sums */
+    if (parabolic) {
+        const V third = VSET1(1.0 / 3.0), m1 = VSET1(-1.0);
+        const V integral = VSUB(VSUB(uc, VMUL(VMUL(VMUL(uc, uc), uc), third)),
+                                VSUB(m1, VMUL(VMUL(VMUL(m1, m1), m1), third)));
+        const V gq = VADD(W->g, VMUL(tc, VSUB(h->g, W->g)));
+        on = VAND(enter, VGT(gq, VSET1(0)));
+        sl = VDIV(VMUL(VMUL(K->kr, K->ay), integral), VBLEND(VSET1(1.0), gq, on));
+        F2_COUNT_DIVIDER(0, 1);
+    } else {
+        const V e = VADD(VSET1(1.0), uc);
+        sl = VMUL(VMUL(K->ay, e), F2_FN(_edge_ratio)(e));
+    }
     const V sfx = VMUL(sl, qx), sfy = VMUL(sl, qy);
     const V smz = VSUB(VMUL(VMUL(half, VADD(xc, h->x1)), sfy), VMUL(K->y, sfx));
     f[0] = VBLEND(VBLEND(f[0], efx, enter), VADD(efx, sfx), on);
@@ -562,6 +613,7 @@ void NAME(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_prepare
     }
 }
 
+#undef F2_COUNT_DIVIDER
 #undef F2_ANDNOT
 #undef F2_FN
 #undef F2_CAT
