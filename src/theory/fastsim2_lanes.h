@@ -542,16 +542,50 @@ F2_FN(_trailing)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K, F2_FN(_wa
     W->fresh = F2_ANDNOT(h.slips, W->fresh);
 }
 
-/* The rows' sums of lanes [0, count) of vector u of a group after its last cell. */
+/* The rows' sums of lanes [0, count) of vector u of a group after its last cell: a whole
+ * vector of rows with friction as vectors (AVX2: transposed, a row's first four sums in one
+ * store), the others lane by lane. The same products either way. */
 static void F2_FN(_finish)(const wrc_config *cfg, const wrc_fastsim2_tables *t,
                            const wrc_prepared *prep, size_t i0, const F2_FN(_group) * G, int u,
                            int count, wrc_row_sum *out)
 {
+    const F2_FN(_walk) *W = &G->W[u];
+    if (count == VW && G->live[u] == (1 << VW) - 1) {
+        const V width = VLOADU(G->width[u]), length = VMUL(VSET1(2.0), VLOADU(G->ay[u]));
+        const V fx = VMUL(W->fx, width), fy = VMUL(W->fy, width), mz = VMUL(W->mz, width);
+        const V adh = VMUL(VBLEND(length, W->adh, VGT(length, W->adh)), width);
+        double area[VW];
+        VSTOREU(area, VMUL(length, width));
+#if defined(WRC_SIMD_AVX2) && VW == 4
+        const __m256d ab0 = _mm256_unpacklo_pd(fx, fy), ab1 = _mm256_unpackhi_pd(fx, fy);
+        const __m256d cd0 = _mm256_unpacklo_pd(mz, adh), cd1 = _mm256_unpackhi_pd(mz, adh);
+        _mm256_storeu_pd(&out[0].fx, _mm256_permute2f128_pd(ab0, cd0, 0x20));
+        _mm256_storeu_pd(&out[1].fx, _mm256_permute2f128_pd(ab1, cd1, 0x20));
+        _mm256_storeu_pd(&out[2].fx, _mm256_permute2f128_pd(ab0, cd0, 0x31));
+        _mm256_storeu_pd(&out[3].fx, _mm256_permute2f128_pd(ab1, cd1, 0x31));
+        for (int l = 0; l < VW; l++)
+            out[l].area = area[l];
+#else
+        double o[4][VW];
+        VSTOREU(o[0], fx);
+        VSTOREU(o[1], fy);
+        VSTOREU(o[2], mz);
+        VSTOREU(o[3], adh);
+        for (int l = 0; l < VW; l++) {
+            out[l].fx = o[0][l];
+            out[l].fy = o[1][l];
+            out[l].mz = o[2][l];
+            out[l].adhered_area = o[3][l];
+            out[l].area = area[l];
+        }
+#endif
+        return;
+    }
     double fx[VW], fy[VW], mz[VW], adh[VW];
-    VSTOREU(fx, G->W[u].fx);
-    VSTOREU(fy, G->W[u].fy);
-    VSTOREU(mz, G->W[u].mz);
-    VSTOREU(adh, G->W[u].adh);
+    VSTOREU(fx, W->fx);
+    VSTOREU(fy, W->fy);
+    VSTOREU(mz, W->mz);
+    VSTOREU(adh, W->adh);
     const size_t n0 = (size_t)t->grid_y;
     for (int l = 0; l < count; l++) {
         const size_t i = i0 + (size_t)l;
