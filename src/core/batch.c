@@ -182,17 +182,30 @@ static cell_block block_of(const wrc_config *cfg, const wrc_cells *cells, size_t
     return b;
 }
 
+/* FASTSIM2's lanes kernel runs this batch (no per-cell output wanted). */
+static int fastsim2_lanes(const wrc_config *cfg, const wrc_cells *cells)
+{
+    return cfg->theory == WRC_THEORY_FASTSIM2 && cfg->fastsim2_rows &&
+           !(cells && (cells->px || cells->py || cells->slip));
+}
+
+/* The first `prepared` contacts (at most one chunk) are in ws->prep already (as fast_batch). */
 static void fastsim2_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *contacts,
-                           size_t n, size_t k0, wrc_result *results, const wrc_cells *cells)
+                           size_t n, size_t k0, wrc_result *results, const wrc_cells *cells,
+                           size_t prepared)
 {
     const fastsim2_mem *m = ws->fastsim2;
-    if (cfg->fastsim2_rows && !(cells && (cells->px || cells->py || cells->slip))) {
+    if (fastsim2_lanes(cfg, cells)) {
         /* the lanes kernel chunk by chunk; the rows summed as wrc__fastsim2 sums them */
         const size_t n0 = (size_t)cfg->grid_y;
         for (size_t base = 0; base < n; base += ws->chunk) {
             size_t count = n - base < ws->chunk ? n - base : ws->chunk;
-            for (size_t k = 0; k < count; k++)
-                wrc__prepare(cfg, &contacts[base + k], &ws->prep[k], &ws->kalker);
+            if (base >= prepared) { /* validated before: its checks' values again */
+                for (size_t k = 0; k < count; k++)
+                    (void)wrc__contact_checked(&contacts[base + k], &ws->checked[k]);
+                wrc__prepare_many(cfg, &contacts[base], ws->checked, count, ws->prep,
+                                  &ws->kalker);
+            }
             cfg->fastsim2_rows(cfg, &m->tables, ws->prep, 0, count * n0, ws->rows);
             for (size_t k = 0; k < count; k++)
                 wrc__finish_rows(cfg, &ws->prep[k], &ws->rows[k * n0], (int)n0,
@@ -287,7 +300,7 @@ wrc_status wrc__solve_batch(const wrc_config *cfg, wrc_workspace *ws,
     if (cfg->theory == WRC_THEORY_EXACT)
         return exact_batch(cfg, ws, contacts, n, k0, results, cells);
     if (cfg->theory == WRC_THEORY_FASTSIM2) {
-        fastsim2_batch(cfg, ws, contacts, n, k0, results, cells);
+        fastsim2_batch(cfg, ws, contacts, n, k0, results, cells, 0);
         return WRC_OK;
     }
     wrc_rows_fn rows = fast_rows(cfg, cells);
@@ -305,7 +318,8 @@ wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
                                    const wrc_cells *cells, wrc_error *err)
 {
     wrc_rows_fn rows = fast_rows(cfg, cells);
-    const size_t held = rows ? (n < ws->chunk ? n : ws->chunk) : 0;
+    const int lanes2 = fastsim2_lanes(cfg, cells);
+    const size_t held = rows || lanes2 ? (n < ws->chunk ? n : ws->chunk) : 0;
     /* every contact checked before anything is written, so a failure leaves no half batch;
      * the first chunk prepared from what its checks computed */
     for (size_t k = 0; (k = wrc__first_refused(contacts, k, n, ws->checked, held)) < n; k++) {
@@ -316,6 +330,11 @@ wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
     if (rows) {
         wrc__prepare_many(cfg, contacts, ws->checked, held, ws->prep, &ws->kalker);
         fast_batch(cfg, ws, contacts, n, results, held);
+        return WRC_OK;
+    }
+    if (lanes2) { /* FASTSIM2's lanes kernel, its first chunk prepared from the checks too */
+        wrc__prepare_many(cfg, contacts, ws->checked, held, ws->prep, &ws->kalker);
+        fastsim2_batch(cfg, ws, contacts, n, 0, results, cells, held);
         return WRC_OK;
     }
     wrc_status s = wrc__solve_batch(cfg, ws, contacts, n, 0, results, cells);
