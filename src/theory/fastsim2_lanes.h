@@ -44,8 +44,8 @@
 
 /* A vector of rows' constants and walks (state at the last traction point, cell sums). */
 typedef struct {
-    V dpx, dpy0, dpy1ay, kr, kr2, invk, ay, y, dx, hdx, k, rowf, k3cs, ca, cb, cx, cy, cs;
-    V kf2, kf2du2, kf2x2; /* crossing()'s k^2 rowf^2, that times du^2, times 2 */
+    V dpx, dpy0, dpy1ay, kr, kr2, invk, ay, y, dx, hdx, k3cs, ca, cb, cx, cy, cs;
+    V kf2du2, kf2x2; /* crossing()'s k^2 rowf^2 times du^2, and times 2 */
 } F2_FN(_rowc);
 typedef struct {
     V px, py, g, ux, uy, slipping, fresh, fx, fy, mz, adh; /* fresh: as row_walk's */
@@ -60,17 +60,17 @@ typedef struct {
     F2_FN(_walk) W[UNROLL];
 } F2_FN(_group);
 
-/* The inputs of lanes i0 .. i0 + VW - 1 (rows of the contacts prep, grid_y each) where a
- * vector's rows span at most two contacts (grid_y >= VW): the contacts' scalars broadcast
- * and blended, the row tables loaded whole (they repeat their rows after grid_y, so that
- * the next contact's first rows follow). A lane past `end` is a real row too (of the last
- * contact in range), its result unused. */
+/* The inputs of lanes i0 .. i0 + VW - 1 (rows of the contacts prep, grid_y each; i0 is row
+ * r0 of contact k0) where a vector's rows span at most two contacts (grid_y >= VW): the
+ * contacts' scalars broadcast and blended, the row tables loaded whole (they repeat their
+ * rows after grid_y, so that the next contact's first rows follow). A lane past `end` is a
+ * real row too (of the last contact in range), its result unused. */
 static inline __attribute__((always_inline)) void
-F2_FN(_inputs)(const wrc_fastsim2_tables *t, const wrc_prepared *prep, size_t i0, size_t end,
-               V *in)
+F2_FN(_inputs)(const wrc_fastsim2_tables *t, const wrc_prepared *prep, size_t k0, size_t r0,
+               size_t end, V *in)
 {
     static const double iota[8] = {0, 1, 2, 3, 4, 5, 6, 7};
-    const size_t n0 = (size_t)t->grid_y, k0 = i0 / n0, r0 = i0 % n0;
+    const size_t n0 = (size_t)t->grid_y;
     const wrc_prepared *p0 = &prep[k0], *p1 = (k0 + 1) * n0 < end ? p0 + 1 : p0;
     const V next = VGT(VLOADU(iota), VSET1((double)(n0 - r0) - 0.5)); /* lanes of p1 */
     in[0] = VBLEND(VSET1(p0->a), VSET1(p1->a), next);
@@ -105,14 +105,15 @@ static void F2_FN(_inputs_gathered)(const wrc_fastsim2_tables *t, const wrc_prep
         in[q] = VLOADU(v[q]);
 }
 
-/* Lanes i0 .. i0 + VW - 1: row_setup's expressions for vector u of a group. */
+/* Lanes i0 .. i0 + VW - 1 (row r0 of contact k0): row_setup's expressions for vector u of
+ * a group. */
 static inline __attribute__((always_inline)) void
 F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_prepared *prep,
-              size_t i0, size_t end, F2_FN(_group) * G, int u)
+              size_t i0, size_t k0, size_t r0, size_t end, F2_FN(_group) * G, int u)
 {
     V in[10];
     if (t->grid_y >= VW)
-        F2_FN(_inputs)(t, prep, i0, end, in);
+        F2_FN(_inputs)(t, prep, k0, r0, end, in);
     else
         F2_FN(_inputs_gathered)(t, prep, i0, end, in);
     const V a = in[0], b = in[1], scale = in[2], pcx = in[3], cy = in[4], cs = in[5];
@@ -126,7 +127,8 @@ F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_pre
     const V live = VGT(kr, zero);
     G->live[u] = (int)VANY(live);
     const V k3 = VMUL(VMUL(VMUL(dx, dx), dx), VSET1(1.0 / 12.0));
-    K->k = VBLEND(one, kk, live), K->kr = VBLEND(one, kr, live);
+    const V k = VBLEND(one, kk, live);
+    K->kr = VBLEND(one, kr, live);
     K->invk = VBLEND(one, VDIV(one, kr), live);
     F2_COUNT_DIVIDER(0, 1);
     K->dpx = VAND(live, VMUL(ndx, cx));
@@ -136,11 +138,11 @@ F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_pre
     K->k3cs = VAND(live, VMUL(k3, cs));
     K->ca = VAND(live, VMUL(VMUL(VSET1(2.0), k3), cy));
     K->cb = VAND(live, VMUL(VMUL(VSET1(1.5), k3), cs));
-    K->ay = ay, K->y = y, K->dx = dx, K->hdx = VMUL(VSET1(0.5), dx), K->rowf = rowf;
+    K->ay = ay, K->y = y, K->dx = dx, K->hdx = VMUL(VSET1(0.5), dx);
     K->cx = cx, K->cy = cy, K->cs = cs;
-    K->kf2 = VMUL(VMUL(VMUL(K->k, K->k), rowf), rowf);
-    K->kf2du2 = VMUL(VMUL(K->kf2, VSET1(t->two_inv_m)), VSET1(t->two_inv_m));
-    K->kf2x2 = VMUL(VSET1(2.0), K->kf2);
+    const V kf2 = VMUL(VMUL(VMUL(k, k), rowf), rowf);
+    K->kf2du2 = VMUL(VMUL(kf2, VSET1(t->two_inv_m)), VSET1(t->two_inv_m));
+    K->kf2x2 = VMUL(VSET1(2.0), kf2);
     VSTOREU(G->ay[u], ay);
     VSTOREU(G->width[u], VMUL(wrow, b));
     F2_FN(_walk) *W = &G->W[u];
@@ -609,12 +611,16 @@ void NAME(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_prepare
           size_t first, size_t end, wrc_row_sum *rows)
 {
     const int m = t->grid_x;
+    const size_t n0 = (size_t)t->grid_y;
+    size_t kv = first / n0, rv = first % n0; /* the contact and row of the next vector */
     for (size_t i0 = first; i0 < end; i0 += (size_t)(UNROLL * VW)) {
         F2_FN(_group) G;
         for (int u = 0; u < UNROLL; u++) {
             const size_t v0 = i0 + (size_t)(u * VW);
             if (v0 < end) {
-                F2_FN(_setup)(cfg, t, prep, v0, end, &G, u);
+                F2_FN(_setup)(cfg, t, prep, v0, kv, rv, end, &G, u);
+                for (rv += VW; rv >= n0; rv -= n0) /* no division a vector */
+                    kv++;
             } else {
                 G.K[u] = G.K[0];
                 G.W[u] = G.W[0];
