@@ -18,6 +18,7 @@
 
 #include "bench.h"
 #include "cube_root.h"
+#include "fastsim2.h"
 #include "internal.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -568,6 +569,71 @@ static int openmp_batches(const bench_args *a)
 }
 #endif
 
+#ifdef WRC_COUNT_DIVIDER
+/* FASTSIM2's divider work against FASTSIM's, as the diagnostic build counts it on n of
+ * these contacts (serial, 10x10, the fastest kernels here): FASTSIM2's square-root and
+ * division lanes, FASTSIM's lanes of one of each, priced at this run's costs (the floor
+ * of the divider work alone, lanes wasted in a vector included); and what they would be
+ * without lane waste, from FASTSIM2's own slip map (a crossing: a root and a division, its
+ * slip point another of each unless at the trailing edge; a cell slipping throughout,
+ * not the trailing one: one of each; a row's set-up: a division; the leading cell's rare
+ * edge series not counted) against FASTSIM's slipping cells but the trailing column. */
+static int fastsim2_divider_floor(const unit_costs *u, const wrc_contact *c, size_t n)
+{
+    const int m = 10;
+    unsigned char *slip = malloc(n * (size_t)(m * m));
+    wrc_result *r = malloc(n * sizeof *r);
+    wrc_solver *s[2] = {NULL, NULL};
+    int rc = !slip || !r;
+    for (int q = 0; q < 2 && !rc; q++) {
+        wrc_options o;
+        wrc_options_init(&o);
+        o.backend = "serial";
+        o.theory = q ? WRC_THEORY_FASTSIM2 : WRC_THEORY_FASTSIM;
+        o.grid_x = o.grid_y = m;
+        rc = wrc_solver_create(&o, &s[q], NULL) != WRC_OK;
+    }
+    wrc__divider_lanes = wrc__fastsim2_sqrt_lanes = wrc__fastsim2_div_lanes = 0;
+    rc = rc || wrc_solve(s[0], c, n, r, NULL) != WRC_OK || wrc_solve(s[1], c, n, r, NULL) != WRC_OK;
+    const double lanes = (double)wrc__divider_lanes / (double)n;
+    const double roots = (double)wrc__fastsim2_sqrt_lanes / (double)n;
+    const double divs = (double)wrc__fastsim2_div_lanes / (double)n;
+    /* the lanes' paths, by FASTSIM2's and FASTSIM's per-cell slip flags */
+    double ideal_roots = 0, ideal_divs = (double)(m * n), fast_cells = 0; /* set-ups */
+    for (int q = 0; q < 2 && !rc; q++) {
+        rc = wrc_solve(s[q], c, n, r, &(wrc_cells){NULL, NULL, slip}) != WRC_OK;
+        for (size_t row = 0; !rc && row < n * (size_t)m; row++)
+            for (int j = 0; j < m; j++) {
+                const int now = slip[row * m + j], before = j ? slip[row * m + j - 1] : 0;
+                if (q == 0)
+                    fast_cells += now && j < m - 1;
+                else if (now && !before) /* a crossing, and its slip point inside */
+                    ideal_roots += j < m - 1 ? 2 : 1, ideal_divs += j < m - 1 ? 2 : 1;
+                else if (now && j < m - 1)
+                    ideal_roots += 1, ideal_divs += 1;
+            }
+    }
+    if (!rc) {
+        ideal_roots /= (double)n;
+        ideal_divs /= (double)n;
+        fast_cells /= (double)n;
+        const double f2 = roots * u->sqrt + divs * u->div, f1 = lanes * (u->sqrt + u->div);
+        const double i2 = ideal_roots * u->sqrt + ideal_divs * u->div;
+        const double i1 = fast_cells * (u->sqrt + u->div);
+        printf("  divider work, %zu a call (counted): FASTSIM2 %.1f root and %.1f division lanes "
+               "a contact = %.1f ns, FASTSIM %.1f lanes of both = %.1f ns: %.2f x; without lane "
+               "waste %.1f and %.1f = %.1f ns against %.1f cells = %.1f ns: %.2f x\n",
+               n, roots, divs, f2 * 1e9, lanes, f1 * 1e9, f2 / f1, ideal_roots, ideal_divs,
+               i2 * 1e9, fast_cells, i1 * 1e9, i2 / i1);
+    }
+    wrc_solver_destroy(s[0]);
+    wrc_solver_destroy(s[1]);
+    free(slip);
+    free(r);
+    return rc ? bench_fail("kernels", "FASTSIM2's divider count failed") : 0;
+}
+#endif
+
 /* FASTSIM2 beside FASTSIM (issue 13: at most 1.5 x its cost per contact on serial): both
  * theories at 10x10 on serial with the fastest kernel here, 1 and 64 contacts a call, on
  * these contacts; the two solvers timed in turn, three rounds, each one's least median
@@ -608,6 +674,12 @@ static int fastsim2_beside_fastsim(const bench_args *a, const wrc_contact *c, wr
     }
     wrc_solver_destroy(s[0]);
     wrc_solver_destroy(s[1]);
+#ifdef WRC_COUNT_DIVIDER
+    unit_costs u;
+    measure_costs(0, &u);
+    for (size_t k = 0; k < 2 && !rc; k++)
+        rc = fastsim2_divider_floor(&u, c, ns[k]);
+#endif
     return rc;
 }
 
