@@ -330,6 +330,30 @@ static void edge_ratio_series(void **state)
     }
 }
 
+/* crossing() where its quadratic is linear (A = 0: the parabolic bound falling as fast as
+ * the step, |d| = |dg|), the case the former special branch took: p0 = (6, 0), d = (3, 4),
+ * the bound 10 - 5 t, so |p0 + t d|^2 = (10 - 5 t)^2 is 36 + 36 t = 100 - 100 t, t = 64/136
+ * (to the rounding of one division: 2^-52 relative); and a quadratic one against the root
+ * of |p0 + t d| = g(t) found by bisection (to 1e-15). */
+static void crossing_roots(void **state)
+{
+    (void)state;
+    row_state s;
+    memset(&s, 0, sizeof s);
+    const double t = crossing(&s, WRC_BOUND_PARABOLIC, 0.0, 0.0, 10.0, 5.0, 6.0, 0.0, 3.0, 4.0);
+    assert_close(t, 64.0 / 136.0, 0x1p-52, 0);
+    double lo = 0.0, hi = 1.0; /* p0 = (6, 1), d = (2, 3), bound 10 - 2 t: F(0) < 0 < F(1) */
+    for (int k = 0; k < 80; k++) {
+        const double mid = 0.5 * (lo + hi), px = 6.0 + 2.0 * mid, py = 1.0 + 3.0 * mid;
+        if (px * px + py * py > (10.0 - 2.0 * mid) * (10.0 - 2.0 * mid))
+            hi = mid;
+        else
+            lo = mid;
+    }
+    assert_close(crossing(&s, WRC_BOUND_PARABOLIC, 0.0, 0.0, 10.0, 8.0, 6.0, 1.0, 2.0, 3.0), lo,
+                 1e-15, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -340,6 +364,7 @@ int main(void)
         cmocka_unit_test(adhesion_sums_closed_form),
         cmocka_unit_test(slip_point_solves_condition),
         cmocka_unit_test(edge_ratio_series),
+        cmocka_unit_test(crossing_roots),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -76,16 +76,14 @@ static inline double crossing(const row_state *s, wrc_bound bound, double u0, do
         A = dx_ * dx_ + dy_ * dy_ + kf2 * du * du;
         B = 2.0 * (p0x * dx_ + p0y * dy_) - 2.0 * kf2 * u0 * du;
     }
-    /* comparisons rather than fabs, fmax and fmin: the lanes kernel makes the same ones */
-    double t;
-    if (A < 1e-300 && A > -1e-300) {
-        t = B > 0.0 || B < 0.0 ? -C / B : 1.0;
-    } else {
-        const double q = B * B - 4.0 * A * C;
-        const double disc = sqrt(q > 0.0 ? q : 0.0);
-        /* the root where F changes sign upwards; stable form of (-B + disc) / (2A) */
-        t = B >= 0.0 ? (-2.0 * C) / (B + disc) : (-B + disc) / (2.0 * A);
-    }
+    /* the root where F changes sign upwards; (-2C) / (B + disc) is the stable form of
+     * (-B + disc) / (2A) for B >= 0. F(0) <= 0 < F(1) (the last point adhered, the
+     * candidate slips), so where A is 0 or nearly, B > -C >= 0 and this form is the linear
+     * root -C/B (exactly so at A = 0): no case of its own. Comparisons rather than fabs,
+     * fmax and fmin: the lanes kernel makes the same ones */
+    const double q = B * B - 4.0 * A * C;
+    const double disc = sqrt(q > 0.0 ? q : 0.0);
+    double t = B >= 0.0 ? (-2.0 * C) / (B + disc) : (-B + disc) / (2.0 * A);
     t = t > 0.0 ? t : 0.0;
     return 1.0 > t ? t : 1.0;
 }

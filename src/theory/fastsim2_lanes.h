@@ -248,11 +248,6 @@ F2_FN(_crossing)(const F2_FN(_rowc) * K, int parabolic, V u0, V du, V g0, V g1, 
     const V num = VBLEND(VMUL(VSET1(-2.0), C), VADD(VSUB(zero, B), disc), dn);
     V t = VDIV(num, VBLEND(VADD(B, disc), VMUL(two, A), dn));
     F2_COUNT_DIVIDER(1, 1);
-    const V tiny = VAND(VGT(VSET1(1e-300), A), VGT(A, VSET1(-1e-300)));
-    if (VANY(tiny)) { /* A = 0: F is linear in t (rare: a division saved) */
-        t = VBLEND(t, VBLEND(one, VDIV(VSUB(zero, C), B), VOR(VGT(B, zero), VGT(zero, B))), tiny);
-        F2_COUNT_DIVIDER(0, 1);
-    }
     t = VBLEND(zero, t, VGT(t, zero));
     return VBLEND(one, t, VGT(one, t));
 }
