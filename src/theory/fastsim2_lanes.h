@@ -453,13 +453,27 @@ static inline __attribute__((always_inline)) int
 F2_FN(_adhesion)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K, F2_FN(_walk) * W)
 {
     V px = W->px, py = W->py;
+    const V dpx = K->dpx, dpy0 = K->dpy0, dpy1ay = K->dpy1ay, kr2 = K->kr2;
     int i = 1;
-    for (; i <= t->grid_x; i++) {
-        const V hx = VADD(px, K->dpx);
-        const V hy = VADD(py, VADD(K->dpy0, VMUL(K->dpy1ay, VSET1(t->xs[i]))));
-        if (VANY(VGT(VADD(VMUL(hx, hx), VMUL(hy, hy)), VMUL(K->kr2, VSET1(t->col2[i])))))
-            break;
-        px = hx, py = hy;
+    /* two cells a test (one branch, half the loop's bookkeeping), then the odd one */
+    for (; i < t->grid_x; i += 2) {
+        const V hx = VADD(px, dpx), hy = VADD(py, VADD(dpy0, VMUL(dpy1ay, VSET1(t->xs[i]))));
+        const V hx2 = VADD(hx, dpx);
+        const V hy2 = VADD(hy, VADD(dpy0, VMUL(dpy1ay, VSET1(t->xs[i + 1]))));
+        const V s1 = VGT(VADD(VMUL(hx, hx), VMUL(hy, hy)), VMUL(kr2, VSET1(t->col2[i])));
+        const V s2 = VGT(VADD(VMUL(hx2, hx2), VMUL(hy2, hy2)), VMUL(kr2, VSET1(t->col2[i + 1])));
+        if (VANY(VOR(s1, s2))) {
+            if (!VANY(s1))
+                px = hx, py = hy, i++;
+            W->px = px, W->py = py, W->g = i > 1 ? VMUL(K->kr, VSET1(t->col[i - 1])) : W->g;
+            return i;
+        }
+        px = hx2, py = hy2;
+    }
+    if (i == t->grid_x) {
+        const V hx = VADD(px, dpx), hy = VADD(py, VADD(dpy0, VMUL(dpy1ay, VSET1(t->xs[i]))));
+        if (!VANY(VGT(VADD(VMUL(hx, hx), VMUL(hy, hy)), VMUL(kr2, VSET1(t->col2[i])))))
+            px = hx, py = hy, i++;
     }
     W->px = px, W->py = py;
     if (i > 1) /* the bound at the last point */
