@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* The FASTSIM2 lanes kernel: rows in SIMD lanes, double precision. Include after simd.h
- * and fastsim2_cell.h with UNROLL (vectors of rows taken together: 1 in both builds, 2 was
- * slower on the machine measured) and NAME defined; compiled once per instruction set
+ * and fastsim2_cell.h with UNROLL (vectors of rows taken together: 1 in both builds, 2 and
+ * 8 were slower on the machine measured) and NAME defined; compiled once per instruction set
  * (fastsim2_generic.c, fastsim2_avx2.c) and chosen at run time through the kernel table
  * (src/core/kernels.c).
  *
@@ -10,8 +10,8 @@
  * scalar row's bit for bit (tests/test_fastsim2_lanes.c checks this). A vector of rows:
  * - its set-up from the contacts' scalars broadcast and the row tables loaded whole;
  * - from the leading edge, while none of its lanes slips, only the adhering tractions and
- *   the slip test (the row sums of a row that has not slipped are adhesion_sums', taken
- *   where it first slips);
+ *   the slip test, two cells a test (the row sums of a row that has not slipped are
+ *   adhesion_sums', taken where it first slips);
  * - then cell by cell the adhesion path for all lanes; where some lane slips, the
  *   slip-throughout path too; where some lane passes from adhesion into slip inside the
  *   cell, the crossing path too; the lanes blend the paths by their masks. The scalar
