@@ -284,7 +284,9 @@ static void tractions_within_bound(void **state)
 static void slip_point_solves_condition(void **state)
 {
     (void)state;
-    test_rng rng = {20261214};
+    const uint64_t seed = 20261214u;
+    print_message("seed %llu\n", (unsigned long long)seed);
+    test_rng rng = {seed};
     for (int k = 0; k < 1000; k++) {
         const double g = rng_uniform(&rng, 0.5, 2.0), th = rng_uniform(&rng, -3.1, 3.1);
         const double A = g * rng_uniform(&rng, 0.5, 1.0), V = g * rng_uniform(&rng, 1.001, 1.5);
