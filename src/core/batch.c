@@ -182,17 +182,27 @@ static cell_block block_of(const wrc_config *cfg, const wrc_cells *cells, size_t
     return b;
 }
 
+/* FASTSIM2's lanes kernel runs this batch (no per-cell output wanted). */
+static int fastsim2_lanes(const wrc_config *cfg, const wrc_cells *cells)
+{
+    return cfg->theory == WRC_THEORY_FASTSIM2 && cfg->fastsim2_rows &&
+           !(cells && (cells->px || cells->py || cells->slip));
+}
+
+/* The first `prepared` contacts (at most one chunk) are in ws->prep already (as fast_batch). */
 static void fastsim2_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *contacts,
-                           size_t n, size_t k0, wrc_result *results, const wrc_cells *cells)
+                           size_t n, size_t k0, wrc_result *results, const wrc_cells *cells,
+                           size_t prepared)
 {
     const fastsim2_mem *m = ws->fastsim2;
-    if (cfg->fastsim2_rows && !(cells && (cells->px || cells->py || cells->slip))) {
+    if (fastsim2_lanes(cfg, cells)) {
         /* the lanes kernel chunk by chunk; the rows summed as wrc__fastsim2 sums them */
         const size_t n0 = (size_t)cfg->grid_y;
         for (size_t base = 0; base < n; base += ws->chunk) {
             size_t count = n - base < ws->chunk ? n - base : ws->chunk;
-            wrc__prepare_validated(cfg, &contacts[base], count, ws->checked, ws->prep,
-                                   &ws->kalker);
+            if (base >= prepared) /* validated before: its checks' values again */
+                wrc__prepare_validated(cfg, &contacts[base], count, ws->checked, ws->prep,
+                                       &ws->kalker);
             cfg->fastsim2_rows(cfg, &m->tables, ws->prep, 0, count * n0, ws->rows);
             for (size_t k = 0; k < count; k++)
                 wrc__finish_rows(cfg, &ws->prep[k], &ws->rows[k * n0], (int)n0,
@@ -285,7 +295,7 @@ wrc_status wrc__solve_batch(const wrc_config *cfg, wrc_workspace *ws,
     if (cfg->theory == WRC_THEORY_EXACT)
         return exact_batch(cfg, ws, contacts, n, k0, results, cells);
     if (cfg->theory == WRC_THEORY_FASTSIM2) {
-        fastsim2_batch(cfg, ws, contacts, n, k0, results, cells);
+        fastsim2_batch(cfg, ws, contacts, n, k0, results, cells, 0);
         return WRC_OK;
     }
     wrc_rows_fn rows = fast_rows(cfg, cells);
@@ -328,12 +338,17 @@ wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
                                    const wrc_cells *cells, wrc_error *err)
 {
     wrc_rows_fn rows = fast_rows(cfg, cells);
-    const size_t held = rows ? (n < ws->chunk ? n : ws->chunk) : 0;
+    const int lanes2 = fastsim2_lanes(cfg, cells);
+    const size_t held = rows || lanes2 ? (n < ws->chunk ? n : ws->chunk) : 0;
     wrc_status s = validate_prepare_first(cfg, ws, contacts, n, held, err);
     if (s)
         return s;
     if (rows) {
         fast_batch(cfg, ws, contacts, n, results, held);
+        return WRC_OK;
+    }
+    if (lanes2) { /* FASTSIM2's lanes kernel, its first chunk prepared with the checks too */
+        fastsim2_batch(cfg, ws, contacts, n, 0, results, cells, held);
         return WRC_OK;
     }
     s = wrc__solve_batch(cfg, ws, contacts, n, 0, results, cells);

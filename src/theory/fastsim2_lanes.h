@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: Apache-2.0 */
 /* The FASTSIM2 lanes kernel: rows in SIMD lanes, double precision. Include after simd.h
- * and fastsim2_cell.h with UNROLL (vectors of rows taken together: 1 in both builds, 2 was
- * slower on the machine measured) and NAME defined; compiled once per instruction set
+ * and fastsim2_cell.h with UNROLL (vectors of rows taken together: 1 in both builds, 2 and
+ * 8 were slower on the machine measured) and NAME defined; compiled once per instruction set
  * (fastsim2_generic.c, fastsim2_avx2.c) and chosen at run time through the kernel table
  * (src/core/kernels.c).
  *
@@ -10,8 +10,8 @@
  * scalar row's bit for bit (tests/test_fastsim2_lanes.c checks this). A vector of rows:
  * - its set-up from the contacts' scalars broadcast and the row tables loaded whole;
  * - from the leading edge, while none of its lanes slips, only the adhering tractions and
- *   the slip test (the row sums of a row that has not slipped are adhesion_sums', taken
- *   where it first slips);
+ *   the slip test, two cells a test (the row sums of a row that has not slipped are
+ *   adhesion_sums', taken where it first slips);
  * - then cell by cell the adhesion path for all lanes; where some lane slips, the
  *   slip-throughout path too; where some lane passes from adhesion into slip inside the
  *   cell, the crossing path too; the lanes blend the paths by their masks. The scalar
@@ -20,6 +20,15 @@
  * - the trailing cell (the bound 0 there, so every row that still has traction slips) by
  *   its own short forms, as the scalar row's;
  * - a row without friction (f = 0) is the scalar row's, computed by it. */
+
+/* the diagnostic build (WRC_COUNT_DIVIDER): the lanes the divider works for, square roots
+ * and divisions, VW a vector operation (fastsim2.h) */
+#ifdef WRC_COUNT_DIVIDER
+#define F2_COUNT_DIVIDER(roots, divisions) \
+    (wrc__fastsim2_sqrt_lanes += (roots) * VW, wrc__fastsim2_div_lanes += (divisions) * VW)
+#else
+#define F2_COUNT_DIVIDER(roots, divisions) ((void)0)
+#endif
 
 #define F2_CAT_(a, b) a##b
 #define F2_CAT(a, b) F2_CAT_(a, b)
@@ -35,8 +44,8 @@
 
 /* A vector of rows' constants and walks (state at the last traction point, cell sums). */
 typedef struct {
-    V dpx, dpy0, dpy1ay, kr, kr2, invk, ay, y, dx, hdx, k, rowf, k3cs, ca, cb, cx, cy, cs;
-    V kf2, kf2du2, kf2x2; /* crossing()'s k^2 rowf^2, that times du^2, times 2 */
+    V dpx, dpy0, dpy1ay, kr, kr2, invk, ay, y, dx, hdx, k3cs, ca, cb, cx, cy, cs;
+    V kf2du2, kf2x2; /* crossing()'s k^2 rowf^2 times du^2, and times 2 */
 } F2_FN(_rowc);
 typedef struct {
     V px, py, g, ux, uy, slipping, fresh, fx, fy, mz, adh; /* fresh: as row_walk's */
@@ -51,17 +60,17 @@ typedef struct {
     F2_FN(_walk) W[UNROLL];
 } F2_FN(_group);
 
-/* The inputs of lanes i0 .. i0 + VW - 1 (rows of the contacts prep, grid_y each) where a
- * vector's rows span at most two contacts (grid_y >= VW): the contacts' scalars broadcast
- * and blended, the row tables loaded whole (they repeat their rows after grid_y, so that
- * the next contact's first rows follow). A lane past `end` is a real row too (of the last
- * contact in range), its result unused. */
+/* The inputs of lanes i0 .. i0 + VW - 1 (rows of the contacts prep, grid_y each; i0 is row
+ * r0 of contact k0) where a vector's rows span at most two contacts (grid_y >= VW): the
+ * contacts' scalars broadcast and blended, the row tables loaded whole (they repeat their
+ * rows after grid_y, so that the next contact's first rows follow). A lane past `end` is a
+ * real row too (of the last contact in range), its result unused. */
 static inline __attribute__((always_inline)) void
-F2_FN(_inputs)(const wrc_fastsim2_tables *t, const wrc_prepared *prep, size_t i0, size_t end,
-               V *in)
+F2_FN(_inputs)(const wrc_fastsim2_tables *t, const wrc_prepared *prep, size_t k0, size_t r0,
+               size_t end, V *in)
 {
     static const double iota[8] = {0, 1, 2, 3, 4, 5, 6, 7};
-    const size_t n0 = (size_t)t->grid_y, k0 = i0 / n0, r0 = i0 % n0;
+    const size_t n0 = (size_t)t->grid_y;
     const wrc_prepared *p0 = &prep[k0], *p1 = (k0 + 1) * n0 < end ? p0 + 1 : p0;
     const V next = VGT(VLOADU(iota), VSET1((double)(n0 - r0) - 0.5)); /* lanes of p1 */
     in[0] = VBLEND(VSET1(p0->a), VSET1(p1->a), next);
@@ -96,14 +105,15 @@ static void F2_FN(_inputs_gathered)(const wrc_fastsim2_tables *t, const wrc_prep
         in[q] = VLOADU(v[q]);
 }
 
-/* Lanes i0 .. i0 + VW - 1: row_setup's expressions for vector u of a group. */
+/* Lanes i0 .. i0 + VW - 1 (row r0 of contact k0): row_setup's expressions for vector u of
+ * a group. */
 static inline __attribute__((always_inline)) void
 F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_prepared *prep,
-              size_t i0, size_t end, F2_FN(_group) * G, int u)
+              size_t i0, size_t k0, size_t r0, size_t end, F2_FN(_group) * G, int u)
 {
     V in[10];
     if (t->grid_y >= VW)
-        F2_FN(_inputs)(t, prep, i0, end, in);
+        F2_FN(_inputs)(t, prep, k0, r0, end, in);
     else
         F2_FN(_inputs_gathered)(t, prep, i0, end, in);
     const V a = in[0], b = in[1], scale = in[2], pcx = in[3], cy = in[4], cs = in[5];
@@ -117,8 +127,10 @@ F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_pre
     const V live = VGT(kr, zero);
     G->live[u] = (int)VANY(live);
     const V k3 = VMUL(VMUL(VMUL(dx, dx), dx), VSET1(1.0 / 12.0));
-    K->k = VBLEND(one, kk, live), K->kr = VBLEND(one, kr, live);
+    const V k = VBLEND(one, kk, live);
+    K->kr = VBLEND(one, kr, live);
     K->invk = VBLEND(one, VDIV(one, kr), live);
+    F2_COUNT_DIVIDER(0, 1);
     K->dpx = VAND(live, VMUL(ndx, cx));
     K->dpy0 = VAND(live, VMUL(ndx, cy));
     K->dpy1ay = VMUL(VAND(live, VMUL(ndx, VMUL(cs, VSET1(0.5)))), ay);
@@ -126,11 +138,11 @@ F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_pre
     K->k3cs = VAND(live, VMUL(k3, cs));
     K->ca = VAND(live, VMUL(VMUL(VSET1(2.0), k3), cy));
     K->cb = VAND(live, VMUL(VMUL(VSET1(1.5), k3), cs));
-    K->ay = ay, K->y = y, K->dx = dx, K->hdx = VMUL(VSET1(0.5), dx), K->rowf = rowf;
+    K->ay = ay, K->y = y, K->dx = dx, K->hdx = VMUL(VSET1(0.5), dx);
     K->cx = cx, K->cy = cy, K->cs = cs;
-    K->kf2 = VMUL(VMUL(VMUL(K->k, K->k), rowf), rowf);
-    K->kf2du2 = VMUL(VMUL(K->kf2, VSET1(t->two_inv_m)), VSET1(t->two_inv_m));
-    K->kf2x2 = VMUL(VSET1(2.0), K->kf2);
+    const V kf2 = VMUL(VMUL(VMUL(k, k), rowf), rowf);
+    K->kf2du2 = VMUL(VMUL(kf2, VSET1(t->two_inv_m)), VSET1(t->two_inv_m));
+    K->kf2x2 = VMUL(VSET1(2.0), kf2);
     VSTOREU(G->ay[u], ay);
     VSTOREU(G->width[u], VMUL(wrow, b));
     F2_FN(_walk) *W = &G->W[u];
@@ -166,30 +178,42 @@ F2_FN(_settle)(const F2_FN(_rowc) * K, F2_FN(_walk) * W, V x, V fresh)
 }
 
 /* slip_point for every lane: the unit direction (ux, uy) of the traction at a slipping
- * point, from the traction a where the step starts and the candidate v. */
+ * point, from the traction a where the step starts and the candidate v. FASTSIM's
+ * direction v / |v|, slip_point's rare case, is computed only where a lane of `active`
+ * needs it. */
 static inline __attribute__((always_inline)) void
-F2_FN(_dir)(V ax, V ay, V vx, V vy, V g, V inv_g, V *ux, V *uy)
+F2_FN(_dir)(V ax, V ay, V vx, V vy, V g, V inv_g, V active, V *ux, V *uy)
 {
     const V zero = VSET1(0), one = VSET1(1);
-    const V len = VSQRT(VADD(VMUL(vx, vx), VMUL(vy, vy)));
-    const V dot = VADD(VMUL(vx, VADD(vx, ax)), VMUL(vy, VADD(vy, ay)));
-    const V turn = VAND(VGT(dot, zero), VGT(g, zero));
-    const V cr = VAND(turn, VMUL(VSUB(VMUL(ax, vy), VMUL(ay, vx)), VSUB(VMUL(len, inv_g), one)));
-    const V ts = VBLEND(one, dot, turn);
-    const V rx = VSUB(VMUL(ts, vx), VMUL(cr, vy)), ry = VADD(VMUL(ts, vy), VMUL(cr, vx));
-    const V inv = VDIV(one, VSQRT(VADD(VMUL(rx, rx), VMUL(ry, ry))));
-    *ux = VMUL(rx, inv);
-    *uy = VMUL(ry, inv);
+    const V wx = VADD(ax, vx), wy = VADD(ay, vy);
+    const V c = VSUB(VMUL(vx, ay), VMUL(vy, ax));
+    const V ww = VADD(VMUL(wx, wx), VMUL(wy, wy));
+    const V dot = VADD(VMUL(vx, wx), VMUL(vy, wy));
+    const V q = VSUB(VMUL(VMUL(g, g), ww), VMUL(c, c));
+    const V ok = VAND(VAND(VGT(dot, zero), VGT(g, zero)), VGT(q, zero));
+    /* the other lanes' operands made harmless (no root of a negative, no 0 / 0) */
+    const V tau = VSQRT(VAND(ok, q)), sc = VDIV(inv_g, VBLEND(one, ww, ok));
+    F2_COUNT_DIVIDER(1, 1);
+    *ux = VMUL(VADD(VMUL(c, wy), VMUL(tau, wx)), sc);
+    *uy = VMUL(VSUB(VMUL(tau, wy), VMUL(c, wx)), sc);
+    const V fall = F2_ANDNOT(ok, active);
+    if (VANY(fall)) {
+        const V vv = VADD(VMUL(vx, vx), VMUL(vy, vy));
+        const V inv = VDIV(one, VSQRT(VBLEND(one, vv, fall)));
+        F2_COUNT_DIVIDER(1, 1);
+        *ux = VBLEND(*ux, VMUL(vx, inv), fall);
+        *uy = VBLEND(*uy, VMUL(vy, inv), fall);
+    }
 }
 
 /* Slip throughout the cell (cell_step's second branch) for every lane of a vector: the
  * new unit direction (nux, nuy) and the cell's integral (bfx, bfy). */
 static inline __attribute__((always_inline)) void
 F2_FN(_slip)(const F2_FN(_rowc) * K, const F2_FN(_walk) * W, V hx, V hy, V g, V inv_col,
-             V inv_pair, V colw, V *nux, V *nuy, V *bfx, V *bfy)
+             V inv_pair, V colw, V active, V *nux, V *nuy, V *bfx, V *bfy)
 {
     const V one = VSET1(1);
-    F2_FN(_dir)(W->px, W->py, hx, hy, g, VMUL(K->invk, inv_col), nux, nuy);
+    F2_FN(_dir)(W->px, W->py, hx, hy, g, VMUL(K->invk, inv_col), active, nux, nuy);
     const V ddx = VSUB(W->ux, *nux), ddy = VSUB(W->uy, *nuy), ip = VMUL(K->invk, inv_pair);
     const V qq = VMUL(VMUL(VMUL(VMUL(W->g, g), VADD(VMUL(ddx, ddx), VMUL(ddy, ddy))), ip), ip);
     const V series = VADD(one, VMUL(qq, VADD(VSET1(0.5), VMUL(VSET1(0.375), qq))));
@@ -223,9 +247,7 @@ F2_FN(_crossing)(const F2_FN(_rowc) * K, int parabolic, V u0, V du, V g0, V g1, 
     const V dn = VGT(zero, B);
     const V num = VBLEND(VMUL(VSET1(-2.0), C), VADD(VSUB(zero, B), disc), dn);
     V t = VDIV(num, VBLEND(VADD(B, disc), VMUL(two, A), dn));
-    const V tiny = VAND(VGT(VSET1(1e-300), A), VGT(A, VSET1(-1e-300)));
-    if (VANY(tiny)) /* A = 0: F is linear in t (rare: a division saved) */
-        t = VBLEND(t, VBLEND(one, VDIV(VSUB(zero, C), B), VOR(VGT(B, zero), VGT(zero, B))), tiny);
+    F2_COUNT_DIVIDER(1, 1);
     t = VBLEND(zero, t, VGT(t, zero));
     return VBLEND(one, t, VGT(one, t));
 }
@@ -238,7 +260,20 @@ static inline __attribute__((always_inline)) V F2_FN(_edge_integral)(V e)
     const V poly = VSUB(VSET1(2.0 / 3.0),
                         VMUL(e, VADD(VSET1(0.1), VMUL(e, VADD(VSET1(1.0 / 112.0),
                                                                VMUL(e, tail))))));
+    F2_COUNT_DIVIDER(1, 0);
     return VMUL(VMUL(VMUL(VSET1(1.41421356237309505), e), VSQRT(e)), poly);
+}
+
+/* edge_ratio() for every lane. */
+static inline __attribute__((always_inline)) V F2_FN(_edge_ratio)(V e)
+{
+    const V e2 = VMUL(e, e), e4 = VMUL(e2, e2);
+    const V a0 = VADD(VSET1(2.0 / 3.0), VMUL(e, VSET1(1.0 / 15.0)));
+    const V a1 = VADD(VSET1(1.0 / 35.0), VMUL(e, VSET1(4.0 / 315.0)));
+    const V a2 = VADD(VSET1(4.0 / 693.0), VMUL(e, VSET1(8.0 / 3003.0)));
+    const V a3 = VADD(VSET1(8.0 / 6435.0), VMUL(e, VSET1(64.0 / 109395.0)));
+    const V b0 = VADD(a0, VMUL(a1, e2)), b1 = VADD(a2, VMUL(a3, e2));
+    return VADD(b0, VMUL(VADD(b1, VMUL(e4, VSET1(64.0 / 230945.0))), e4));
 }
 
 /* The trapezoid of a cell part of length len from (xa, pa) to (xb, pb), added to f. */
@@ -254,8 +289,8 @@ F2_FN(_trapezoid)(V *fx, V *fy, V *mz, V len, V xa, V xb, V y, V pax, V pay, V p
 
 /* The slip part of a cell that begins to slip at (uc, xc): edge_slip() for every lane. */
 static inline __attribute__((always_inline)) void
-F2_FN(_edge_slip)(const F2_FN(_rowc) * K, int parabolic, double u1s, V uc, V xc, V x1, V qx,
-                  V qy, V px, V py, V *fx, V *fy, V *mz)
+F2_FN(_edge_slip)(const F2_FN(_rowc) * K, int parabolic, double u1s, V uc, V xc, V x1, V gq,
+                  V g, V qx, V qy, V px, V py, V *fx, V *fy, V *mz)
 {
     const V one = VSET1(1), third = VSET1(1.0 / 3.0), u1 = VSET1(u1s), zero = VSET1(0);
     V integral;
@@ -266,10 +301,9 @@ F2_FN(_edge_slip)(const F2_FN(_rowc) * K, int parabolic, double u1s, V uc, V xc,
         integral = VSUB(F2_FN(_edge_integral)(VADD(one, uc)), F2_FN(_edge_integral)(VADD(one, u1)));
     else
         integral = VSUB(F2_FN(_edge_integral)(VSUB(one, u1)), F2_FN(_edge_integral)(VSUB(one, uc)));
-    const V gsum = VADD(VSQRT(VADD(VMUL(qx, qx), VMUL(qy, qy))),
-                        VSQRT(VADD(VMUL(px, px), VMUL(py, py))));
-    const V on = VGT(gsum, zero);
-    const V f = VDIV(VMUL(VMUL(K->kr, K->ay), integral), gsum);
+    const V gsum = VADD(gq, g), on = VGT(gsum, zero);
+    const V f = VDIV(VMUL(VMUL(K->kr, K->ay), integral), VBLEND(one, gsum, on));
+    F2_COUNT_DIVIDER(0, 1);
     const V efx = VMUL(f, VADD(qx, px)), efy = VMUL(f, VADD(qy, py));
     *fx = VBLEND(*fx, VADD(*fx, efx), on);
     *fy = VBLEND(*fy, VADD(*fy, efy), on);
@@ -291,13 +325,21 @@ F2_FN(_enter)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K, const F2_FN(
     const V qx = VADD(old->px, VMUL(tc, K->dpx)), qy = VADD(old->py, VMUL(tc, dpy));
     const V xc = VSUB(x0, VMUL(tc, K->dx));
     V ux, uy;
-    F2_FN(_dir)(qx, qy, hx, hy, g, VMUL(K->invk, VSET1(t->inv_col[i])), &ux, &uy);
+    F2_FN(_dir)(qx, qy, hx, hy, g, VMUL(K->invk, VSET1(t->inv_col[i])), enter, &ux, &uy);
     const V nx = VMUL(g, ux), ny = VMUL(g, uy);
     V fx = old->fx, fy = old->fy, mz = old->mz;
     F2_FN(_trapezoid)(&fx, &fy, &mz, VMUL(tc, K->dx), x0, xc, K->y, old->px, old->py, qx, qy);
     if (i == 1 || parabolic) {
         const V uc = VSUB(VSET1(t->xr[i - 1]), VMUL(tc, VSET1(t->two_inv_m)));
-        F2_FN(_edge_slip)(K, parabolic, t->xr[i], uc, xc, x1, qx, qy, nx, ny, &fx, &fy, &mz);
+        V gq; /* |q| as cell_enter takes it */
+        if (parabolic) {
+            gq = VADD(old->g, VMUL(tc, VSUB(g, old->g)));
+        } else {
+            gq = VSQRT(VADD(VMUL(qx, qx), VMUL(qy, qy)));
+            F2_COUNT_DIVIDER(1, 0);
+        }
+        F2_FN(_edge_slip)(K, parabolic, t->xr[i], uc, xc, x1, gq, g, qx, qy, nx, ny, &fx, &fy,
+                          &mz);
     } else {
         F2_FN(_trapezoid)(&fx, &fy, &mz, VMUL(VSUB(one, tc), K->dx), xc, x1, K->y, qx, qy, nx,
                           ny);
@@ -364,7 +406,7 @@ F2_FN(_through)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K, F2_FN(_wal
     const V s = h->slips;
     V nux, nuy, bfx, bfy;
     F2_FN(_slip)(K, W, h->hx, h->hy, h->g, VSET1(t->inv_col[i]), VSET1(t->inv_pair[i - 1]),
-                 VSET1(t->colw[i - 1]), &nux, &nuy, &bfx, &bfy);
+                 VSET1(t->colw[i - 1]), VAND(s, W->slipping), &nux, &nuy, &bfx, &bfy);
     const V bmz = VADD(W->mz, VSUB(VMUL(VMUL(VSET1(0.5), h->xs), bfy), VMUL(K->y, bfx)));
     W->px = VBLEND(h->hx, VMUL(h->g, nux), s);
     W->py = VBLEND(h->hy, VMUL(h->g, nuy), s);
@@ -411,13 +453,27 @@ static inline __attribute__((always_inline)) int
 F2_FN(_adhesion)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K, F2_FN(_walk) * W)
 {
     V px = W->px, py = W->py;
+    const V dpx = K->dpx, dpy0 = K->dpy0, dpy1ay = K->dpy1ay, kr2 = K->kr2;
     int i = 1;
-    for (; i <= t->grid_x; i++) {
-        const V hx = VADD(px, K->dpx);
-        const V hy = VADD(py, VADD(K->dpy0, VMUL(K->dpy1ay, VSET1(t->xs[i]))));
-        if (VANY(VGT(VADD(VMUL(hx, hx), VMUL(hy, hy)), VMUL(K->kr2, VSET1(t->col2[i])))))
-            break;
-        px = hx, py = hy;
+    /* two cells a test (one branch, half the loop's bookkeeping), then the odd one */
+    for (; i < t->grid_x; i += 2) {
+        const V hx = VADD(px, dpx), hy = VADD(py, VADD(dpy0, VMUL(dpy1ay, VSET1(t->xs[i]))));
+        const V hx2 = VADD(hx, dpx);
+        const V hy2 = VADD(hy, VADD(dpy0, VMUL(dpy1ay, VSET1(t->xs[i + 1]))));
+        const V s1 = VGT(VADD(VMUL(hx, hx), VMUL(hy, hy)), VMUL(kr2, VSET1(t->col2[i])));
+        const V s2 = VGT(VADD(VMUL(hx2, hx2), VMUL(hy2, hy2)), VMUL(kr2, VSET1(t->col2[i + 1])));
+        if (VANY(VOR(s1, s2))) {
+            if (!VANY(s1))
+                px = hx, py = hy, i++;
+            W->px = px, W->py = py, W->g = i > 1 ? VMUL(K->kr, VSET1(t->col[i - 1])) : W->g;
+            return i;
+        }
+        px = hx2, py = hy2;
+    }
+    if (i == t->grid_x) {
+        const V hx = VADD(px, dpx), hy = VADD(py, VADD(dpy0, VMUL(dpy1ay, VSET1(t->xs[i]))));
+        if (!VANY(VGT(VADD(VMUL(hx, hx), VMUL(hy, hy)), VMUL(kr2, VSET1(t->col2[i])))))
+            px = hx, py = hy, i++;
     }
     W->px = px, W->py = py;
     if (i > 1) /* the bound at the last point */
@@ -453,13 +509,19 @@ F2_FN(_trail_enter)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K,
     const V xc = VSUB(h->x0, VMUL(tc, K->dx)), uc = VSUB(u0, VMUL(tc, du));
     V efx = W->fx, efy = W->fy, emz = W->mz;
     F2_FN(_trapezoid)(&efx, &efy, &emz, VMUL(tc, K->dx), h->x0, xc, K->y, W->px, W->py, qx, qy);
-    const V third = VSET1(1.0 / 3.0), m1 = VSET1(-1.0);
-    const V integral = parabolic ? VSUB(VSUB(uc, VMUL(VMUL(VMUL(uc, uc), uc), third)),
-                                        VSUB(m1, VMUL(VMUL(VMUL(m1, m1), m1), third)))
-                                 : F2_FN(_edge_integral)(VADD(VSET1(1.0), uc));
-    const V gsum = VSQRT(VADD(VMUL(qx, qx), VMUL(qy, qy)));
-    const V on = VAND(enter, VGT(gsum, VSET1(0))); /* else the slip part adds nothing */
-    const V sl = VDIV(VMUL(VMUL(K->kr, K->ay), integral), gsum);
+    V sl, on = enter; /* trailing_slip's factor, and where the slip part adds to the sums */
+    if (parabolic) {
+        const V third = VSET1(1.0 / 3.0), m1 = VSET1(-1.0);
+        const V integral = VSUB(VSUB(uc, VMUL(VMUL(VMUL(uc, uc), uc), third)),
+                                VSUB(m1, VMUL(VMUL(VMUL(m1, m1), m1), third)));
+        const V gq = VADD(W->g, VMUL(tc, VSUB(h->g, W->g)));
+        on = VAND(enter, VGT(gq, VSET1(0)));
+        sl = VDIV(VMUL(VMUL(K->kr, K->ay), integral), VBLEND(VSET1(1.0), gq, on));
+        F2_COUNT_DIVIDER(0, 1);
+    } else {
+        const V e = VADD(VSET1(1.0), uc);
+        sl = VMUL(VMUL(K->ay, e), F2_FN(_edge_ratio)(e));
+    }
     const V sfx = VMUL(sl, qx), sfy = VMUL(sl, qy);
     const V smz = VSUB(VMUL(VMUL(half, VADD(xc, h->x1)), sfy), VMUL(K->y, sfx));
     f[0] = VBLEND(VBLEND(f[0], efx, enter), VADD(efx, sfx), on);
@@ -491,16 +553,50 @@ F2_FN(_trailing)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K, F2_FN(_wa
     W->fresh = F2_ANDNOT(h.slips, W->fresh);
 }
 
-/* The rows' sums of lanes [0, count) of vector u of a group after its last cell. */
+/* The rows' sums of lanes [0, count) of vector u of a group after its last cell: a whole
+ * vector of rows with friction as vectors (AVX2: transposed, a row's first four sums in one
+ * store), the others lane by lane. The same products either way. */
 static void F2_FN(_finish)(const wrc_config *cfg, const wrc_fastsim2_tables *t,
                            const wrc_prepared *prep, size_t i0, const F2_FN(_group) * G, int u,
                            int count, wrc_row_sum *out)
 {
+    const F2_FN(_walk) *W = &G->W[u];
+    if (count == VW && G->live[u] == (1 << VW) - 1) {
+        const V width = VLOADU(G->width[u]), length = VMUL(VSET1(2.0), VLOADU(G->ay[u]));
+        const V fx = VMUL(W->fx, width), fy = VMUL(W->fy, width), mz = VMUL(W->mz, width);
+        const V adh = VMUL(VBLEND(length, W->adh, VGT(length, W->adh)), width);
+        double area[VW];
+        VSTOREU(area, VMUL(length, width));
+#if defined(WRC_SIMD_AVX2) && VW == 4
+        const __m256d ab0 = _mm256_unpacklo_pd(fx, fy), ab1 = _mm256_unpackhi_pd(fx, fy);
+        const __m256d cd0 = _mm256_unpacklo_pd(mz, adh), cd1 = _mm256_unpackhi_pd(mz, adh);
+        _mm256_storeu_pd(&out[0].fx, _mm256_permute2f128_pd(ab0, cd0, 0x20));
+        _mm256_storeu_pd(&out[1].fx, _mm256_permute2f128_pd(ab1, cd1, 0x20));
+        _mm256_storeu_pd(&out[2].fx, _mm256_permute2f128_pd(ab0, cd0, 0x31));
+        _mm256_storeu_pd(&out[3].fx, _mm256_permute2f128_pd(ab1, cd1, 0x31));
+        for (int l = 0; l < VW; l++)
+            out[l].area = area[l];
+#else
+        double o[4][VW];
+        VSTOREU(o[0], fx);
+        VSTOREU(o[1], fy);
+        VSTOREU(o[2], mz);
+        VSTOREU(o[3], adh);
+        for (int l = 0; l < VW; l++) {
+            out[l].fx = o[0][l];
+            out[l].fy = o[1][l];
+            out[l].mz = o[2][l];
+            out[l].adhered_area = o[3][l];
+            out[l].area = area[l];
+        }
+#endif
+        return;
+    }
     double fx[VW], fy[VW], mz[VW], adh[VW];
-    VSTOREU(fx, G->W[u].fx);
-    VSTOREU(fy, G->W[u].fy);
-    VSTOREU(mz, G->W[u].mz);
-    VSTOREU(adh, G->W[u].adh);
+    VSTOREU(fx, W->fx);
+    VSTOREU(fy, W->fy);
+    VSTOREU(mz, W->mz);
+    VSTOREU(adh, W->adh);
     const size_t n0 = (size_t)t->grid_y;
     for (int l = 0; l < count; l++) {
         const size_t i = i0 + (size_t)l;
@@ -524,12 +620,16 @@ void NAME(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_prepare
           size_t first, size_t end, wrc_row_sum *rows)
 {
     const int m = t->grid_x;
+    const size_t n0 = (size_t)t->grid_y;
+    size_t kv = first / n0, rv = first % n0; /* the contact and row of the next vector */
     for (size_t i0 = first; i0 < end; i0 += (size_t)(UNROLL * VW)) {
         F2_FN(_group) G;
         for (int u = 0; u < UNROLL; u++) {
             const size_t v0 = i0 + (size_t)(u * VW);
             if (v0 < end) {
-                F2_FN(_setup)(cfg, t, prep, v0, end, &G, u);
+                F2_FN(_setup)(cfg, t, prep, v0, kv, rv, end, &G, u);
+                for (rv += VW; rv >= n0; rv -= n0) /* no division a vector */
+                    kv++;
             } else {
                 G.K[u] = G.K[0];
                 G.W[u] = G.W[0];
@@ -562,6 +662,7 @@ void NAME(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_prepare
     }
 }
 
+#undef F2_COUNT_DIVIDER
 #undef F2_ANDNOT
 #undef F2_FN
 #undef F2_CAT
