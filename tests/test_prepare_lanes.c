@@ -19,7 +19,7 @@ static int lanes_config(wrc_hertz_mode mode, wrc_config *cfg)
     o.hertz_mode = mode;
     wrc_error e;
     if (wrc__config_from_options(&o, NULL, cfg, &e) != WRC_OK || !wrc__prepare_in_lanes(cfg)) {
-        print_message("no AVX2 preparation here (%s): skipped\n", e.message);
+        print_message("no AVX2 preparation here (%s)\n", e.message);
         return 0;
     }
     return 1;
@@ -95,7 +95,7 @@ static void lanes_keep_the_scalar_bits(void **state)
     for (int mode = 0; mode < 2; mode++) {
         wrc_config cfg;
         if (!lanes_config(mode ? WRC_HERTZ_EXACT : WRC_HERTZ_TABLE, &cfg))
-            return;
+            skip();
         size_t checked = 0;
         for (int kind = -1; kind < 3; kind++)
             for (size_t n = 1; n <= MAX_N; n += n < 70 ? 1 : 37) {
@@ -122,7 +122,7 @@ static void lanes_refuse_the_same_first_contact(void **state)
     test_rng r = {test_seed("lanes_refuse_the_same_first_contact", 16)};
     wrc_config cfg;
     if (!lanes_config(WRC_HERTZ_TABLE, &cfg))
-        return;
+        skip();
     static wrc_contact c[MAX_N];
     static wrc_prepared got[MAX_N], want[MAX_N];
     static wrc_checked g[MAX_N];
@@ -178,8 +178,8 @@ static void lanes_cube_root_is_the_scalar_one(void **state)
     test_rng r = {test_seed("lanes_cube_root_is_the_scalar_one", 17)};
     double x[4], inv[4], out[4];
     if (!wrc__cbrt_in_lanes(x, x, out)) {
-        print_message("no AVX2 here: skipped\n");
-        return;
+        print_message("no AVX2 here\n");
+        skip();
     }
     size_t checked = 0;
     for (int e = -1074; e <= 1024; e++)
