@@ -18,10 +18,11 @@ static int lanes_config(wrc_hertz_mode mode, wrc_config *cfg)
     o.kernel = WRC_KERNEL_AVX2;
     o.hertz_mode = mode;
     wrc_error e;
-    if (wrc__config_from_options(&o, NULL, cfg, &e) != WRC_OK || !wrc__prepare_in_lanes(cfg)) {
+    if (wrc__config_from_options(&o, NULL, cfg, &e) != WRC_OK) {
         print_message("no AVX2 preparation here (%s)\n", e.message);
         return 0;
     }
+    assert_true(wrc__prepare_in_lanes(cfg)); /* an AVX2 kernel prepares in lanes */
     return 1;
 }
 
