@@ -37,10 +37,12 @@ def contact(load=6e4, young=2.1e11, nu=0.28, shear=0.0, f=0.3, xi=1e-3, eta=0.0,
 BACKENDS = {"serial": 0, "openmp": 1, "fpgaemu": 2}
 
 
-def solve(backend="serial", gx=10, gy=10, bound=0, precision=0, kernel=0, contacts=None):
+def solve(backend="serial", gx=10, gy=10, bound=0, precision=0, kernel=0, contacts=None,
+          hertz_mode=None):
     contacts = contacts or [contact()]
     e = bound | precision << 2 | kernel << 6
-    head = B(BACKENDS[backend]) + I(gx) + I(gy) + B(e) + B(0) + B(0) + B(0)
+    mode = B(0) if hertz_mode is None else B(1) + B(hertz_mode)
+    head = B(BACKENDS[backend]) + I(gx) + I(gy) + B(e) + mode + B(0) + B(0)
     return head + B(len(contacts) - 1) + b"".join(contacts)
 
 
@@ -94,6 +96,14 @@ CORPUS = {
         "semi_axes_batch": solve(contacts=[contact(kind=SEMI, g=(6e-3, 4e-3, 0)),
                                            contact(xi=-2e-3, eta=1e-3, phi=0.5)]),
         "parabolic_reference": solve(bound=1, kernel=1, gx=7, gy=3),
+        # four valid contacts of one kind: the preparation's AVX2 lanes (prepare_avx2.c)
+        "lanes_curvatures": solve(contacts=[contact(g=(1.08 + k, 1.67, 0.1 * k), xi=1e-3 * k,
+                                                    nu=0.28 + 0.01 * (k % 2)) for k in range(4)]),
+        "lanes_radii_exact": solve(hertz_mode=1, contacts=[
+            contact(kind=RADII, g=(0.46 - 0.01 * k, float("inf"), 0.3 + 0.05 * k), eta=-1e-3 * k)
+            for k in range(4)]),
+        "lanes_semi_axes": solve(contacts=[contact(kind=SEMI, g=(6e-3, 4e-3 + 1e-3 * k, 0),
+                                                   phi=0.5 * k) for k in range(4)]),
         "edges": solve(contacts=[contact(load=1e-3, young=1e5, f=1e-6, xi=10, eta=-10,
                                          phi=100, g=(1e-4, 1e-4, 0))]),
     },
