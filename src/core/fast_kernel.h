@@ -231,10 +231,17 @@ WRC_CAT(NAME, _run)(const wrc_config *cfg, const wrc_prepared *prep, size_t firs
     }
     /* pass 2: full groups of UNROLL vectors, then the rest one vector at a time */
     size_t l = 0;
+    if (zero_row) {
+        for (; len - l >= (size_t)(VW * UNROLL); l += VW * UNROLL)
+            GROUP_FN(cfg, &L, l, VW * UNROLL, UNROLL, 1, rows, quads, area);
+        for (; l < len; l += VW)
+            GROUP_FN(cfg, &L, l, len - l < VW ? (int)(len - l) : VW, 1, 1, rows, quads, area);
+        return;
+    }
     for (; len - l >= (size_t)(VW * UNROLL); l += VW * UNROLL)
-        GROUP_FN(cfg, &L, l, VW * UNROLL, UNROLL, zero_row, rows, quads, area);
+        GROUP_FN(cfg, &L, l, VW * UNROLL, UNROLL, 0, rows, quads, area);
     for (; l < len; l += VW)
-        GROUP_FN(cfg, &L, l, len - l < VW ? (int)(len - l) : VW, 1, zero_row, rows, quads, area);
+        GROUP_FN(cfg, &L, l, len - l < VW ? (int)(len - l) : VW, 1, 0, rows, quads, area);
 }
 
 void NAME(const wrc_config *cfg, const wrc_prepared *prep, size_t first, size_t end,

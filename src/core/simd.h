@@ -3,7 +3,11 @@
  * and precision before fast_kernel.h is included. Define WRC_SIMD_AVX2 or WRC_SIMD_SSE2
  * (or neither, for scalar lanes), and WRC_SIMD_FLOAT for single precision.
  * VSTORE_QUADS(q, a, b, c, d) transposes: row l's a, b, c, d to q[4 l .. 4 l + 3].
- * VRATIO_SQRT(b, m, bits) is b / sqrt(m) on the lanes that `bits` (VANY's) names. */
+ * VRATIO_SQRT(b, m, bits) is b / sqrt(m) on the lanes that `bits` (VANY's) names, formed
+ * as (b / m) sqrt(m): the division and the square root both wait only on m, so on a row's
+ * chain of cells they overlap (sqrt then divide waits for both latencies, one after the
+ * other), for one more multiplication and one more rounding (within 1.5 ulps of b /
+ * sqrt(m) against 1; m > b^2 > 0 where it is used, so b / m <= 1 / b stays finite). */
 #if defined(WRC_SIMD_AVX2)
 #include <immintrin.h>
 #if defined(WRC_SIMD_FLOAT)
@@ -27,14 +31,15 @@ typedef __m256 V;
  * holds them only, when the other has none (Zen 1 runs a 256-bit sqrt or division as two
  * halves); the other half's lanes are left unspecified. */
 #define VHALF_LO 0x0F
+#define VRATIO128_(b, m) _mm_mul_ps(_mm_div_ps(b, m), _mm_sqrt_ps(m))
 #define VRATIO_SQRT(b, m, bits)                                                          \
     (((bits) & VHALF_LO) && ((bits) & ~VHALF_LO)                                          \
-         ? _mm256_div_ps(b, _mm256_sqrt_ps(m))                                            \
+         ? _mm256_mul_ps(_mm256_div_ps(b, m), _mm256_sqrt_ps(m))                          \
      : ((bits) & VHALF_LO)                                                                \
-         ? _mm256_castps128_ps256(_mm_div_ps(_mm256_castps256_ps128(b),                   \
-                                             _mm_sqrt_ps(_mm256_castps256_ps128(m))))      \
-         : _mm256_insertf128_ps(b, _mm_div_ps(_mm256_extractf128_ps(b, 1),                \
-                                              _mm_sqrt_ps(_mm256_extractf128_ps(m, 1))), 1))
+         ? _mm256_castps128_ps256(                                                        \
+               VRATIO128_(_mm256_castps256_ps128(b), _mm256_castps256_ps128(m)))          \
+         : _mm256_insertf128_ps(                                                          \
+               b, VRATIO128_(_mm256_extractf128_ps(b, 1), _mm256_extractf128_ps(m, 1)), 1))
 /* VW rows' four sums (a, b, c, d: one vector each) to q as a row after row of 4 */
 #define VSTORE_QUADS(q, a, b, c, d)                                                      \
     do {                                                                             \
@@ -65,14 +70,15 @@ typedef __m256d V;
 #define VBLEND(a, b, mask) _mm256_blendv_pd(a, b, mask)
 #define VANY(mask) _mm256_movemask_pd(mask)
 #define VHALF_LO 0x3
+#define VRATIO128_(b, m) _mm_mul_pd(_mm_div_pd(b, m), _mm_sqrt_pd(m))
 #define VRATIO_SQRT(b, m, bits)                                                          \
     (((bits) & VHALF_LO) && ((bits) & ~VHALF_LO)                                          \
-         ? _mm256_div_pd(b, _mm256_sqrt_pd(m))                                            \
+         ? _mm256_mul_pd(_mm256_div_pd(b, m), _mm256_sqrt_pd(m))                          \
      : ((bits) & VHALF_LO)                                                                \
-         ? _mm256_castpd128_pd256(_mm_div_pd(_mm256_castpd256_pd128(b),                   \
-                                             _mm_sqrt_pd(_mm256_castpd256_pd128(m))))      \
-         : _mm256_insertf128_pd(b, _mm_div_pd(_mm256_extractf128_pd(b, 1),                \
-                                              _mm_sqrt_pd(_mm256_extractf128_pd(m, 1))), 1))
+         ? _mm256_castpd128_pd256(                                                        \
+               VRATIO128_(_mm256_castpd256_pd128(b), _mm256_castpd256_pd128(m)))          \
+         : _mm256_insertf128_pd(                                                          \
+               b, VRATIO128_(_mm256_extractf128_pd(b, 1), _mm256_extractf128_pd(m, 1)), 1))
 #define VSTORE_QUADS(q, a, b, c, d)                                                      \
     do {                                                                             \
         __m256d ab0_ = _mm256_unpacklo_pd(a, b), ab1_ = _mm256_unpackhi_pd(a, b);     \
@@ -102,7 +108,7 @@ typedef __m128 V;
 #define VAND(a, b) _mm_and_ps(a, b)
 #define VBLEND(a, b, mask) _mm_or_ps(_mm_and_ps(mask, b), _mm_andnot_ps(mask, a))
 #define VANY(mask) _mm_movemask_ps(mask)
-#define VRATIO_SQRT(b, m, bits) VDIV(b, VSQRT(m))
+#define VRATIO_SQRT(b, m, bits) VMUL(VDIV(b, m), VSQRT(m))
 #define VSTORE_QUADS(q, a, b, c, d)                                                      \
     do {                                                                             \
         __m128 r0_ = (a), r1_ = (b), r2_ = (c), r3_ = (d);                           \
@@ -129,7 +135,7 @@ typedef __m128d V;
 #define VAND(a, b) _mm_and_pd(a, b)
 #define VBLEND(a, b, mask) _mm_or_pd(_mm_and_pd(mask, b), _mm_andnot_pd(mask, a))
 #define VANY(mask) _mm_movemask_pd(mask)
-#define VRATIO_SQRT(b, m, bits) VDIV(b, VSQRT(m))
+#define VRATIO_SQRT(b, m, bits) VMUL(VDIV(b, m), VSQRT(m))
 #define VSTORE_QUADS(q, a, b, c, d)                                                      \
     do {                                                                             \
         _mm_storeu_pd((q), _mm_unpacklo_pd(a, b));                                   \
@@ -156,6 +162,6 @@ typedef REAL V;
 #define VAND(a, b) ((a) != 0 ? (b) : (REAL)0)
 #define VBLEND(a, b, mask) ((mask) != 0 ? (b) : (a))
 #define VANY(mask) ((mask) != 0)
-#define VRATIO_SQRT(b, m, bits) VDIV(b, VSQRT(m))
+#define VRATIO_SQRT(b, m, bits) VMUL(VDIV(b, m), VSQRT(m))
 #define VSTORE_QUADS(q, a, b, c, d) ((q)[0] = (a), (q)[1] = (b), (q)[2] = (c), (q)[3] = (d))
 #endif
