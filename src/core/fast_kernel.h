@@ -98,6 +98,7 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
     V dxcx[UNROLL], dxcy[UNROLL], dxcsay[UNROLL], rb2[UNROLL];
     V px[UNROLL], py[UNROLL], sfx[UNROLL], sfy[UNROLL], sfy2[UNROLL], nslip[UNROLL];
     const V zero = VSET1(0), one = VSET1(1);
+    int all_slip = 0; /* cells at which every lane of the group slips */
     for (int u = 0; u < U; u++) {
         size_t o = l0 + (size_t)(u * VW);
         V rb = VLOADU(L->rb + o);
@@ -118,9 +119,25 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
             slip[u] = VGT(m2[u], VMUL(rb2[u], cb2));
             any = VOR(any, slip[u]);
         }
+        V all = slip[0];
+        for (int u = 1; u < U; u++)
+            all = VAND(all, slip[u]);
         /* a row with f = 0 masks k by bnd > 0 (a slipping lane has m2 > bnd^2 >= 0, so
          * its division is by a positive number) */
-        if (VANY(any) || zero_row) {
+        if (!zero_row && VANY(all) == (1 << VW) - 1) {
+            /* every lane slips: no blend, no mask, the count kept as one integer */
+            const V cb = VSET1(cbt[j]);
+            for (int u = 0; u < U; u++) {
+                V bnd = VMUL(VLOADU(L->rb + l0 + (size_t)(u * VW)), cb);
+                V k = VRATIO_SQRT(bnd, m2[u], (1 << VW) - 1);
+#ifdef WRC_COUNT_DIVIDER
+                wrc__divider_lanes += VW;
+#endif
+                px[u] = VMUL(k, hx[u]);
+                py[u] = VMUL(k, hy[u]);
+            }
+            all_slip++;
+        } else if (VANY(any) || zero_row) {
             const V cb = VSET1(cbt[j]);
             for (int u = 0; u < U; u++) {
                 V bnd = VMUL(VLOADU(L->rb + l0 + (size_t)(u * VW)), cb);
@@ -152,6 +169,8 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
             sfy2[u] = VADD(sfy2[u], sfy[u]);
         }
     }
+    for (int u = 0; u < U; u++) /* exact: small integers */
+        nslip[u] = VADD(nslip[u], VSET1((REAL)all_slip));
     /* the trailing edge: no traction (adds nothing to the sums), slipping where h != 0 */
     {
         const V xc = VSET1(xct[m0 - 1]);
