@@ -238,16 +238,16 @@ WRC_CAT(NAME, _run)(const wrc_config *cfg, const wrc_prepared *prep, size_t firs
     WRC_CAT(NAME, _lanes) L = {S, S + stride, S + 2 * stride, S + 3 * stride, S + 4 * stride,
                                S + 5 * stride, S + 6 * stride};
     const int zero_row = ROWS_FN(cfg, prep, first, end, &L);
-    /* the padding lanes of a last partial vector repeat the last row */
-    for (size_t l = len; l < len + VW; l++) {
-        L.dxcx[l] = L.dxcx[len - 1];
-        L.dxcy[l] = L.dxcy[len - 1];
-        L.dxcsay[l] = L.dxcsay[len - 1];
-        L.rb[l] = L.rb[len - 1];
-        L.ay[l] = L.ay[len - 1];
-        L.y[l] = L.y[len - 1];
-        L.dA[l] = L.dA[len - 1];
-    }
+    /* the lanes of a last partial vector past the rows: zero (finite, h = 0 never slips,
+     * no area), one vector store an array */
+    const V zero = VSET1(0);
+    VSTOREU(L.dxcx + len, zero);
+    VSTOREU(L.dxcy + len, zero);
+    VSTOREU(L.dxcsay + len, zero);
+    VSTOREU(L.rb + len, zero);
+    VSTOREU(L.ay + len, zero);
+    VSTOREU(L.y + len, zero);
+    VSTOREU(L.dA + len, zero);
     /* pass 2: full groups of UNROLL vectors, then the rest one vector at a time */
     size_t l = 0;
     if (zero_row) {
