@@ -24,6 +24,7 @@
 #define GROUP_FN WRC_CAT(NAME, _group)
 #define SUMS_FN WRC_CAT(NAME, _group_sums)
 #define ROWS_FN WRC_CAT(NAME, _row_constants)
+#define SLIP_FN WRC_CAT(NAME, _slip_k)
 /* the diagnostic build's count: the lanes a vector's VRATIO_SQRT divided */
 #ifdef VHALF_LO
 #define WRC_DIVIDED_LANES(bits) \
@@ -79,6 +80,24 @@ SUMS_FN(const WRC_CAT(NAME, _lanes) * L, size_t l0, int live, int U, int m0, con
     }
 }
 
+/* k of a vector at a cell where some lane of its group slips: bnd / |h| where the lane
+ * slips, 1 where not; only vectors (AVX2: halves) with a slipping lane divide. zero_row:
+ * k is also 0 where the bound is (f = 0). */
+static inline __attribute__((always_inline)) V SLIP_FN(const REAL *rb, V cb, V m2, V slip,
+                                                       const int zero_row)
+{
+    const V one = VSET1(1);
+    V bnd = VMUL(VLOADU(rb), cb), k = one;
+    const int bits = VANY(slip);
+    if (bits) {
+        k = VBLEND(one, VRATIO_SQRT(bnd, m2, bits), slip);
+#ifdef WRC_COUNT_DIVIDER
+        wrc__divider_lanes += WRC_DIVIDED_LANES(bits);
+#endif
+    }
+    return zero_row ? VAND(VGT(bnd, VSET1(0)), k) : k;
+}
+
 /* One group of U vectors of rows, from lane index l0; `live` are stored. zero_row: some row
  * of the chunk has a zero bound (f = 0). The loop over the cells is the kernel's time:
  * per vector and cell 4 multiply-class and 7 add-class operations (the compare and the
@@ -119,43 +138,32 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
             slip[u] = VGT(m2[u], VMUL(rb2[u], cb2));
             any = VOR(any, slip[u]);
         }
-        V all = slip[0];
-        for (int u = 1; u < U; u++)
-            all = VAND(all, slip[u]);
         /* a row with f = 0 masks k by bnd > 0 (a slipping lane has m2 > bnd^2 >= 0, so
          * its division is by a positive number) */
-        if (!zero_row && VANY(all) == (1 << VW) - 1) {
-            /* every lane slips: no blend, no mask, the count kept as one integer */
+        if (VANY(any) || zero_row) {
             const V cb = VSET1(cbt[j]);
-            for (int u = 0; u < U; u++) {
-                V bnd = VMUL(VLOADU(L->rb + l0 + (size_t)(u * VW)), cb);
-                V k = VRATIO_SQRT(bnd, m2[u], (1 << VW) - 1);
+            V all = slip[0];
+            for (int u = 1; u < U; u++)
+                all = VAND(all, slip[u]);
+            if (!zero_row && VANY(all) == (1 << VW) - 1) {
+                /* every lane slips: no blend, no mask, the count kept as one integer */
+                for (int u = 0; u < U; u++) {
+                    V bnd = VMUL(VLOADU(L->rb + l0 + (size_t)(u * VW)), cb);
+                    V k = VRATIO_SQRT(bnd, m2[u], (1 << VW) - 1);
 #ifdef WRC_COUNT_DIVIDER
-                wrc__divider_lanes += VW;
+                    wrc__divider_lanes += VW;
 #endif
-                px[u] = VMUL(k, hx[u]);
-                py[u] = VMUL(k, hy[u]);
-            }
-            all_slip++;
-        } else if (VANY(any) || zero_row) {
-            const V cb = VSET1(cbt[j]);
-            for (int u = 0; u < U; u++) {
-                V bnd = VMUL(VLOADU(L->rb + l0 + (size_t)(u * VW)), cb);
-                /* only vectors (AVX2: halves) with a slipping lane divide; the others'
-                 * k is 1 (f = 0 or not, the mask below applies) */
-                V k = one;
-                const int bits = VANY(slip[u]);
-                if (bits) {
-                    k = VBLEND(one, VRATIO_SQRT(bnd, m2[u], bits), slip[u]);
-#ifdef WRC_COUNT_DIVIDER
-                    wrc__divider_lanes += WRC_DIVIDED_LANES(bits);
-#endif
+                    px[u] = VMUL(k, hx[u]);
+                    py[u] = VMUL(k, hy[u]);
                 }
-                if (zero_row)
-                    k = VAND(VGT(bnd, zero), k);
-                px[u] = VMUL(k, hx[u]);
-                py[u] = VMUL(k, hy[u]);
-                nslip[u] = VADD(nslip[u], VAND(slip[u], one));
+                all_slip++;
+            } else {
+                for (int u = 0; u < U; u++) {
+                    V k = SLIP_FN(L->rb + l0 + (size_t)(u * VW), cb, m2[u], slip[u], zero_row);
+                    px[u] = VMUL(k, hx[u]);
+                    py[u] = VMUL(k, hy[u]);
+                    nslip[u] = VADD(nslip[u], VAND(slip[u], one));
+                }
             }
         } else {
             for (int u = 0; u < U; u++) {
@@ -298,6 +306,7 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
 }
 
 #undef ROWS_FN
+#undef SLIP_FN
 #undef LANE_TABLES
 #undef WRC_DIVIDED_LANES
 #undef GROUP_FN
