@@ -3,7 +3,8 @@
  *
  * The floor: the divisions, square roots and multiply-adds a contact needs, at the
  * throughput this machine sustains for each (measured here, in this run, with independent
- * operations in flight: the vector width of the widest instruction set the CPU has).
+ * operations in flight: the vector width of the widest instruction set the CPU has; again
+ * just before each row of the table, since they move within a run).
  * FASTSIM needs per cell about 9 add/multiply-class operations and, where the cell slips,
  * one square root and one division (not at the trailing edge, whose bound is exactly 0);
  * the Hertz part needs one cube root (the cheaper of libm's cbrt and the library's own
@@ -353,7 +354,8 @@ done:
 
 static void print_limits(const unit_costs *u)
 {
-    printf("Machine limits measured now (%s vectors): per element\n",
+    printf("Machine limits measured at the start (%s vectors; each row's floor again just "
+           "before it): per element\n",
            wrc__cpu_has_avx2() ? "AVX2" : "baseline");
     for (int p = 0; p < 2; p++)
         printf("  %-6s div %.3f ns, sqrt %.3f ns, fma %.3f ns\n", p ? "float" : "double",
@@ -362,11 +364,26 @@ static void print_limits(const unit_costs *u)
            u[0].scalar_div * 1e9, u[0].cbrt * 1e9, u[0].libm_cbrt * 1e9, u[0].own_cbrt * 1e9);
 }
 
+/* The limits measured again after the table, against those printed before it: on a
+ * shared or frequency-scaling machine they move within a run (on the 2-core EPYC by up to
+ * 28 % in 3 seconds), which is why each row's floor is measured just before that row. */
+static void limits_drift(const unit_costs *before)
+{
+    unit_costs after[2];
+    measure_costs(0, &after[0]);
+    measure_costs(1, &after[1]);
+    printf("\nLimits re-measured after the table (each row's floor is from just before it): double "
+           "div %.3f ns (%+.0f %%), sqrt %.3f ns (%+.0f %%), fma %.3f ns (%+.0f %%)\n",
+           after[0].div * 1e9, 100 * (after[0].div / before[0].div - 1), after[0].sqrt * 1e9,
+           100 * (after[0].sqrt / before[0].sqrt - 1), after[0].fma * 1e9,
+           100 * (after[0].fma / before[0].fma - 1));
+}
+
 enum { BATCH = 64 };
 
 /* Every kernel, precision and batch size at one grid, against the floor. */
-static int kernel_rows(const bench_args *a, const unit_costs *u, int grid, const wrc_contact *c,
-                       wrc_result *r, FILE *json, int *first)
+static int kernel_rows(const bench_args *a, int grid, const wrc_contact *c, wrc_result *r,
+                       FILE *json, int *first)
 {
     static const wrc_kernel kernels[] = {WRC_KERNEL_REFERENCE, WRC_KERNEL_GENERIC, WRC_KERNEL_AVX2};
     static const size_t ns[] = {1, BATCH};
@@ -380,6 +397,10 @@ static int kernel_rows(const bench_args *a, const unit_costs *u, int grid, const
             for (size_t k = 0; k < 3; k++) {
                 if (kernels[k] == WRC_KERNEL_AVX2 && !wrc__cpu_has_avx2())
                     continue;
+                /* the floor measured again for each row, just before it: the machine's
+                 * limits move within a run (limits_drift), a row's ratio is to its own */
+                unit_costs u;
+                measure_costs(p, &u);
                 const char *name = "?";
                 double sec = time_kernel(kernels[k], (wrc_precision)p, grid, c, ns[q], r,
                                          a->seconds, &name);
@@ -390,7 +411,7 @@ static int kernel_rows(const bench_args *a, const unit_costs *u, int grid, const
                 /* a 1-contact call times contact 0: its own slipping cells */
                 double slip_q = ns[q] == 1 ? map.slip_first : map.per_contact;
                 double div_q = ns[q] == 1 ? map.divided_first : map.divided;
-                double per = sec / (double)ns[q], fl = floor_seconds(&u[p], grid, div_q);
+                double per = sec / (double)ns[q], fl = floor_seconds(&u, grid, div_q);
                 /* the reference kernel's divider work is per cell, not per lane group */
                 double lanes = kernels[k] == WRC_KERNEL_REFERENCE
                                    ? NAN
@@ -631,7 +652,9 @@ int bench_kernels(const bench_args *a)
     printf("%-9s %-6s %7s %5s %8s %8s %11s %9s %10s %8s %9s\n", "kernel", "prec", "grid", "n",
            "slip/ct", "lanes/sl", "ns/contact", "ns/cell", "floor ns", "x floor", "kernel ns");
     for (size_t g = 0; !rc && g < n_grids; g++)
-        rc = kernel_rows(a, u, grids[g], c, r, json, &first);
+        rc = kernel_rows(a, grids[g], c, r, json, &first);
+    if (!rc)
+        limits_drift(u);
     if (!rc)
         rc = alternating_nu(a, c, r);
     if (!rc)
