@@ -192,18 +192,45 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
     SUMS_FN(L, l0, live, U, m0, sfx, sfy, sfy2, nslip, rows, quads, area);
 }
 
+/* Pass 1's rows r0..r1-1 of contact p into lanes o + r, in vectors of P##T (V or HV:
+ * the full width or half of it), the same operations lane by lane either way. */
+#define PASS1_ROWS(P, p, r0, r1, o)                                                      \
+    do {                                                                                 \
+        const P##T a_ = P##SET1((REAL)(p)->a), b_ = P##SET1((REAL)(p)->b);                  \
+        const P##T cx_ = P##SET1((REAL)(p)->cx), cy_ = P##SET1((REAL)(p)->cy);              \
+        const P##T cs_ = P##SET1((REAL)(p)->cs), scale_ = P##SET1((REAL)(p)->traction_scale); \
+        const P##T bdy_ = P##SET1((REAL)(p)->b * two_inv_n0), tim_ = P##SET1(two_inv_m0);  \
+        for (size_t r = (r0); r < (r1); r += P##W) {                                     \
+            P##T y = P##MUL(b_, P##LOADU(ybt + r)), ay = P##MUL(a_, P##LOADU(sqt + r));      \
+            P##T dx = P##MUL(ay, tim_);                                                  \
+            P##STOREU(dxcx + ((o) + r), P##MUL(dx, P##SUB(cx_, P##MUL(cs_, y))));            \
+            P##STOREU(dxcy + ((o) + r), P##MUL(dx, cy_));                                  \
+            P##STOREU(dxcsay + ((o) + r), P##MUL(P##MUL(dx, cs_), ay));                      \
+            P##STOREU(rb + ((o) + r), P##MUL(scale_, P##LOADU(rowbt + r)));                  \
+            P##STOREU(ayl + ((o) + r), ay);                                              \
+            P##STOREU(yl + ((o) + r), y);                                                \
+            P##STOREU(dA + ((o) + r), P##MUL(dx, bdy_));                                   \
+        }                                                                                \
+    } while (0)
+typedef V VT;
+
 /* Pass 1: the rows' constants of rows first..end-1 into the lane arrays, contact by
- * contact, VW rows at a time from the handle's row tables. A contact's last vector may
- * write up to VW - 1 lanes past its rows: the next contact's, which overwrites them, or
- * the padding after the last. Returns 1 if some contact has a zero bound (f = 0). */
+ * contact, a vector of rows at a time from the handle's row tables: of VW rows, or of
+ * HVW where a contact's rows then fill the vectors better (10 rows: 5 vectors of 2
+ * doubles, 3 of 4 floats, not 3 of 4 and 2 of 8, whose stores past the rows are wasted).
+ * A contact's last vector may write up to VW - 1 lanes past its rows: the next
+ * contact's, which overwrites them, or the padding after the last. Returns 1 if some
+ * contact has a zero bound (f = 0). */
 static int ROWS_FN(const wrc_config *cfg, const wrc_prepared *prep, size_t first, size_t end,
                    const WRC_CAT(NAME, _lanes) * L)
 {
     const size_t n0 = (size_t)cfg->grid_y;
     const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
     const REAL *rowbt = LANE_TABLES(cfg->tables)->rowb[cfg->bound == WRC_BOUND_PARABOLIC];
-    const V two_inv_m0 = VSET1((REAL)2 / (REAL)cfg->grid_x);
-    const REAL two_inv_n0 = (REAL)2 / (REAL)n0;
+    const REAL two_inv_m0 = (REAL)2 / (REAL)cfg->grid_x, two_inv_n0 = (REAL)2 / (REAL)n0;
+    /* lanes written for a whole contact: ceil(n0 / width) width */
+    const size_t wide = VW, narrow = HVW;
+    const int half = (n0 + narrow - 1) / narrow * narrow < (n0 + wide - 1) / wide * wide;
     int zero_row = 0;
     /* the arrays in locals: the stores cannot then be taken to change L's pointers */
     REAL *restrict dxcx = L->dxcx, *restrict dxcy = L->dxcy, *restrict dxcsay = L->dxcsay;
@@ -214,23 +241,12 @@ static int ROWS_FN(const wrc_config *cfg, const wrc_prepared *prep, size_t first
     for (size_t i = first; i < end; k++, r0 = 0) {
         const wrc_prepared *p = &prep[k];
         const size_t r1 = r0 + (end - i) < n0 ? r0 + (end - i) : n0;
-        const V a = VSET1((REAL)p->a), b = VSET1((REAL)p->b), cx = VSET1((REAL)p->cx);
-        const V cy = VSET1((REAL)p->cy), cs = VSET1((REAL)p->cs);
-        const V scale = VSET1((REAL)p->traction_scale);
-        const V bdy = VSET1((REAL)p->b * two_inv_n0);
         zero_row |= p->traction_scale == 0 || (REAL)p->traction_scale == 0;
         const size_t o = i - first - r0; /* wraps when r0 > first: o + r is the index */
-        for (size_t r = r0; r < r1; r += VW) {
-            V y = VMUL(b, VLOADU(ybt + r)), ay = VMUL(a, VLOADU(sqt + r));
-            V dx = VMUL(ay, two_inv_m0);
-            VSTOREU(dxcx + (o + r), VMUL(dx, VSUB(cx, VMUL(cs, y))));
-            VSTOREU(dxcy + (o + r), VMUL(dx, cy));
-            VSTOREU(dxcsay + (o + r), VMUL(VMUL(dx, cs), ay));
-            VSTOREU(rb + (o + r), VMUL(scale, VLOADU(rowbt + r)));
-            VSTOREU(ayl + (o + r), ay);
-            VSTOREU(yl + (o + r), y);
-            VSTOREU(dA + (o + r), VMUL(dx, bdy));
-        }
+        if (half)
+            PASS1_ROWS(HV, p, r0, r1, o);
+        else
+            PASS1_ROWS(V, p, r0, r1, o);
         i += r1 - r0;
     }
     return zero_row;
@@ -306,6 +322,7 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
 }
 
 #undef ROWS_FN
+#undef PASS1_ROWS
 #undef SLIP_FN
 #undef LANE_TABLES
 #undef WRC_DIVIDED_LANES

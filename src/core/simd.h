@@ -2,6 +2,9 @@
 /* A thin vector layer for the fast kernels: one set of names, mapped per instruction set
  * and precision before fast_kernel.h is included. Define WRC_SIMD_AVX2 or WRC_SIMD_SSE2
  * (or neither, for scalar lanes), and WRC_SIMD_FLOAT for single precision.
+ * HVT, HVW, HVSET1, HVLOADU, HVSTOREU, HVMUL, HVSUB: the same at half the width where the
+ * instruction set has one (AVX2: 128 bits; else the full width), for pass 1, whose
+ * stores of a contact's last vector past its rows are then fewer.
  * VSTORE_QUADS(q, a, b, c, d) transposes: row l's a, b, c, d to q[4 l .. 4 l + 3].
  * VRATIO_SQRT(b, m, bits) is b / sqrt(m) on the lanes that `bits` (VANY's) names, formed
  * as (b / m) sqrt(m): the division and the square root both wait only on m, so on a row's
@@ -27,6 +30,13 @@ typedef __m256 V;
 #define VAND(a, b) _mm256_and_ps(a, b)
 #define VBLEND(a, b, mask) _mm256_blendv_ps(a, b, mask) /* mask ? b : a */
 #define VANY(mask) _mm256_movemask_ps(mask)
+typedef __m128 HVT;
+#define HVW 4
+#define HVSET1(x) _mm_set1_ps(x)
+#define HVLOADU(p) _mm_loadu_ps(p)
+#define HVSTOREU(p, v) _mm_storeu_ps(p, v)
+#define HVMUL(a, b) _mm_mul_ps(a, b)
+#define HVSUB(a, b) _mm_sub_ps(a, b)
 /* b / sqrt(m) where `bits` (VANY of the lanes wanted) has any: on the 128-bit half that
  * holds them only, when the other has none (Zen 1 runs a 256-bit sqrt or division as two
  * halves); the other half's lanes are left unspecified. */
@@ -69,6 +79,13 @@ typedef __m256d V;
 #define VAND(a, b) _mm256_and_pd(a, b)
 #define VBLEND(a, b, mask) _mm256_blendv_pd(a, b, mask)
 #define VANY(mask) _mm256_movemask_pd(mask)
+typedef __m128d HVT;
+#define HVW 2
+#define HVSET1(x) _mm_set1_pd(x)
+#define HVLOADU(p) _mm_loadu_pd(p)
+#define HVSTOREU(p, v) _mm_storeu_pd(p, v)
+#define HVMUL(a, b) _mm_mul_pd(a, b)
+#define HVSUB(a, b) _mm_sub_pd(a, b)
 #define VHALF_LO 0x3
 #define VRATIO128_(b, m) _mm_mul_pd(_mm_div_pd(b, m), _mm_sqrt_pd(m))
 #define VRATIO_SQRT(b, m, bits)                                                          \
@@ -164,4 +181,13 @@ typedef REAL V;
 #define VANY(mask) ((mask) != 0)
 #define VRATIO_SQRT(b, m, bits) VMUL(VDIV(b, m), VSQRT(m))
 #define VSTORE_QUADS(q, a, b, c, d) ((q)[0] = (a), (q)[1] = (b), (q)[2] = (c), (q)[3] = (d))
+#endif
+#ifndef HVW /* no narrower vector: pass 1 at the full width */
+typedef V HVT;
+#define HVW VW
+#define HVSET1(x) VSET1(x)
+#define HVLOADU(p) VLOADU(p)
+#define HVSTOREU(p, v) VSTOREU(p, v)
+#define HVMUL(a, b) VMUL(a, b)
+#define HVSUB(a, b) VSUB(a, b)
 #endif
