@@ -40,18 +40,19 @@
 
 typedef struct {
     REAL *dxcx, *dxcy, *dxcsay, *rb, *ay, *y, *dA;
+    REAL m0, two_inv_m0; /* grid_x and 2 / grid_x, formed once a call, not once a group */
 } WRC_CAT(NAME, _lanes);
 
 /* A group's rows' sums, formed in vectors from its accumulators: to the chunk's quads
  * (fx, fy, mz, adhered area a row) and areas, or (quads NULL) row by row to rows[l0...]
  * (rows is NULL with quads: it is offset only when written to). */
 static inline __attribute__((always_inline)) void
-SUMS_FN(const WRC_CAT(NAME, _lanes) * L, size_t l0, int live, int U, int m0, const V *sfx,
+SUMS_FN(const WRC_CAT(NAME, _lanes) * L, size_t l0, int live, int U, const V *sfx,
         const V *sfy, const V *sfy2, const V *nslip, wrc_row_sum *rows, REAL *quads, REAL *area)
 {
     enum { MAXL = VW * UNROLL };
     REAL o[5][MAXL];
-    const V m0v = VSET1((REAL)m0), two_inv_m0 = VSET1((REAL)2 / (REAL)m0);
+    const V m0v = VSET1(L->m0), two_inv_m0 = VSET1(L->two_inv_m0);
     for (int u = 0; u < U; u++) {
         size_t l = l0 + (size_t)(u * VW);
         V dA = VLOADU(L->dA + l);
@@ -189,7 +190,7 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
             nslip[u] = VADD(nslip[u], VAND(VGT(m2, zero), one));
         }
     }
-    SUMS_FN(L, l0, live, U, m0, sfx, sfy, sfy2, nslip, rows, quads, area);
+    SUMS_FN(L, l0, live, U, sfx, sfy, sfy2, nslip, rows, quads, area);
 }
 
 /* Pass 1's rows r0..r1-1 of contact p into lanes o + r, in vectors of P##T (V or HV:
@@ -259,8 +260,15 @@ WRC_CAT(NAME, _run)(const wrc_config *cfg, const wrc_prepared *prep, size_t firs
                     wrc_row_sum *rows, REAL *S, REAL *quads, REAL *area)
 {
     const size_t len = end - first, stride = len + WRC_LANE_PAD;
-    WRC_CAT(NAME, _lanes) L = {S, S + stride, S + 2 * stride, S + 3 * stride, S + 4 * stride,
-                               S + 5 * stride, S + 6 * stride};
+    WRC_CAT(NAME, _lanes) L = {S,
+                               S + stride,
+                               S + 2 * stride,
+                               S + 3 * stride,
+                               S + 4 * stride,
+                               S + 5 * stride,
+                               S + 6 * stride,
+                               (REAL)cfg->grid_x,
+                               (REAL)2 / (REAL)cfg->grid_x};
     const int zero_row = ROWS_FN(cfg, prep, first, end, &L);
     /* the lanes of a last partial vector past the rows: zero (finite, h = 0 never slips,
      * no area), one vector store an array */

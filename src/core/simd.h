@@ -96,14 +96,16 @@ typedef __m128d HVT;
                VRATIO128_(_mm256_castpd256_pd128(b), _mm256_castpd256_pd128(m)))          \
          : _mm256_insertf128_pd(                                                          \
                b, VRATIO128_(_mm256_extractf128_pd(b, 1), _mm256_extractf128_pd(m, 1)), 1))
+/* by 128-bit halves (rows 0 and 2 from ab0 and cd0, 1 and 3 from ab1 and cd1): no
+ * cross-lane shuffle, which Zen 1 runs as 8 micro-ops */
 #define VSTORE_QUADS(q, a, b, c, d)                                                      \
     do {                                                                             \
         __m256d ab0_ = _mm256_unpacklo_pd(a, b), ab1_ = _mm256_unpackhi_pd(a, b);     \
         __m256d cd0_ = _mm256_unpacklo_pd(c, d), cd1_ = _mm256_unpackhi_pd(c, d);     \
-        _mm256_storeu_pd((q), _mm256_permute2f128_pd(ab0_, cd0_, 0x20));             \
-        _mm256_storeu_pd((q) + 4, _mm256_permute2f128_pd(ab1_, cd1_, 0x20));         \
-        _mm256_storeu_pd((q) + 8, _mm256_permute2f128_pd(ab0_, cd0_, 0x31));         \
-        _mm256_storeu_pd((q) + 12, _mm256_permute2f128_pd(ab1_, cd1_, 0x31));        \
+        _mm256_storeu2_m128d((q) + 8, (q), ab0_);                                    \
+        _mm256_storeu2_m128d((q) + 10, (q) + 2, cd0_);                               \
+        _mm256_storeu2_m128d((q) + 12, (q) + 4, ab1_);                               \
+        _mm256_storeu2_m128d((q) + 14, (q) + 6, cd1_);                               \
     } while (0)
 #endif
 #elif defined(WRC_SIMD_SSE2)
