@@ -301,6 +301,11 @@ void NAME(const wrc_config *cfg, const wrc_prepared *prep, size_t first, size_t 
     WRC_CAT(NAME, _run)(cfg, prep, first, end, rows, scratch, NULL, NULL);
 }
 
+/* a contact's result from its rows' summed quad (fx, fy, mz, adhered area) and area */
+#define SET_RESULT_FN(out, p, sum, total)                                                \
+    wrc__set_result(out, p, (double)(sum)[0], (double)(sum)[1], (double)(sum)[2],        \
+                    (total) > 0 ? (double)((sum)[3] / (total)) : 0.0)
+
 /* Contacts 0..count-1 whole: the rows' sums stay in the scratch (quads and areas, written
  * by vector stores), and each contact's are summed in row order in REAL, the operations
  * of wrc__finish_rows() on the same values, so the bits are those of NAME() followed by
@@ -312,9 +317,27 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
     REAL *S = scratch, *area = S + WRC_LANE_ARRAYS_ROWS * stride, *quads = area + stride;
     WRC_CAT(NAME, _run)(cfg, prep, 0, len, NULL, S, quads, area);
     /* a row's four sums as one vector (GCC's vector extension: one add a row, lane by
-     * lane the IEEE additions of the scalar code) */
+     * lane the IEEE additions of the scalar code); two contacts at a time, whose chains
+     * of additions are independent (one contact's waits 3 cycles an addition) */
     typedef REAL quad __attribute__((vector_size(4 * sizeof(REAL))));
-    for (size_t k = 0; k < count; k++) {
+    size_t k = 0;
+    for (; k + 1 < count; k += 2) {
+        const REAL *q = quads + 4 * k * n0, *ar = area + k * n0;
+        quad sum = {0, 0, 0, 0}, sum2 = {0, 0, 0, 0};
+        REAL total = 0, total2 = 0;
+        for (size_t r = 0; r < n0; r++) {
+            quad row, row2;
+            memcpy(&row, q + 4 * r, sizeof row);
+            memcpy(&row2, q + 4 * (n0 + r), sizeof row2);
+            sum += row;
+            sum2 += row2;
+            total += ar[r];
+            total2 += ar[n0 + r];
+        }
+        SET_RESULT_FN(&results[k], &prep[k], sum, total);
+        SET_RESULT_FN(&results[k + 1], &prep[k + 1], sum2, total2);
+    }
+    for (; k < count; k++) {
         const REAL *q = quads + 4 * k * n0, *ar = area + k * n0;
         quad sum = {0, 0, 0, 0};
         REAL total = 0;
@@ -324,12 +347,12 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
             sum += row;
             total += ar[r];
         }
-        wrc__set_result(&results[k], &prep[k], (double)sum[0], (double)sum[1], (double)sum[2],
-                        total > 0 ? (double)(sum[3] / total) : 0.0);
+        SET_RESULT_FN(&results[k], &prep[k], sum, total);
     }
 }
 
 #undef ROWS_FN
+#undef SET_RESULT_FN
 #undef PASS1_ROWS
 #undef SLIP_FN
 #undef LANE_TABLES
