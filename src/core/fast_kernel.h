@@ -100,13 +100,15 @@ static inline __attribute__((always_inline)) V SLIP_FN(const REAL *rb, V cb, V m
 }
 
 /* One group of U vectors of rows, from lane index l0; `live` are stored. zero_row: some row
- * of the chunk has a zero bound (f = 0). The loop over the cells is the kernel's time:
- * per vector and cell 4 multiply-class and 7 add-class operations (the compare and the
- * or among them) where no lane slips
- * (the slip test against rb^2 cb^2, so the bound itself is formed only where some lane
- * slips). The trailing edge column (pressure exactly 0) is peeled off the loop. One
- * function, about 75 lines: the cell loop and its accumulators, which must stay in
- * registers from the first cell to the last. */
+ * of the chunk has a zero bound (f = 0); a constant at each call, so that each case is
+ * compiled apart. The loop over the cells is the kernel's time: per vector and cell 4
+ * multiply-class and 7 add-class operations (the compare and the or among them) where no
+ * lane slips (the slip test against rb^2 cb^2, so the bound itself is formed only where
+ * some lane slips). A cell at which every lane slips takes its own path (no blend, no
+ * mask; its count is one integer for the group, added at the end: exact). The trailing
+ * edge column (pressure exactly 0) is peeled off the loop. One function, about 85 lines:
+ * the cell loop and its accumulators, which must stay in registers from the first cell to
+ * the last. */
 static inline __attribute__((always_inline)) void
 GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int live, int U,
          int zero_row, wrc_row_sum *rows, REAL *quads, REAL *area)
