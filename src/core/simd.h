@@ -8,9 +8,11 @@
  * VSTORE_QUADS(q, a, b, c, d) transposes: row l's a, b, c, d to q[4 l .. 4 l + 3].
  * VRATIO_SQRT(b, m, bits) is b / sqrt(m) on the lanes that `bits` (VANY's) names, formed
  * as (b / m) sqrt(m): the division and the square root both wait only on m, so on a row's
- * chain of cells they overlap (sqrt then divide waits for both latencies, one after the
- * other), for one more multiplication and one more rounding (within 1.5 ulps of b /
- * sqrt(m) against 1; m > b^2 > 0 where it is used, so b / m <= 1 / b stays finite). */
+ * chain of cells they overlap: 24 cycles on a 128-bit half on Zen 1, against 33 for sqrt
+ * then divide (a 256-bit vector's halves pass the divider one after the other: 33 either
+ * way), for one more multiplication and one more rounding (within 1.5 ulps of b / sqrt(m)
+ * against 1). Where a lane slips m > b^2 >= 0, so b / m < 1 / b stays finite; the other
+ * lanes' values (m = 0 gives inf or NaN) are blended away. */
 #if defined(WRC_SIMD_AVX2)
 #include <immintrin.h>
 #if defined(WRC_SIMD_FLOAT)
