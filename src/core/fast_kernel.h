@@ -24,6 +24,7 @@
 #define GROUP_FN WRC_CAT(NAME, _group)
 #define SUMS_FN WRC_CAT(NAME, _group_sums)
 #define ROWS_FN WRC_CAT(NAME, _row_constants)
+#define SLIP_FN WRC_CAT(NAME, _slip_k)
 /* the diagnostic build's count: the lanes a vector's VRATIO_SQRT divided */
 #ifdef VHALF_LO
 #define WRC_DIVIDED_LANES(bits) \
@@ -39,18 +40,19 @@
 
 typedef struct {
     REAL *dxcx, *dxcy, *dxcsay, *rb, *ay, *y, *dA;
+    REAL m0, two_inv_m0; /* grid_x and 2 / grid_x, formed once a call, not once a group */
 } WRC_CAT(NAME, _lanes);
 
 /* A group's rows' sums, formed in vectors from its accumulators: to the chunk's quads
  * (fx, fy, mz, adhered area a row) and areas, or (quads NULL) row by row to rows[l0...]
  * (rows is NULL with quads: it is offset only when written to). */
 static inline __attribute__((always_inline)) void
-SUMS_FN(const WRC_CAT(NAME, _lanes) * L, size_t l0, int live, int U, int m0, const V *sfx,
+SUMS_FN(const WRC_CAT(NAME, _lanes) * L, size_t l0, int live, int U, const V *sfx,
         const V *sfy, const V *sfy2, const V *nslip, wrc_row_sum *rows, REAL *quads, REAL *area)
 {
     enum { MAXL = VW * UNROLL };
     REAL o[5][MAXL];
-    const V m0v = VSET1((REAL)m0), two_inv_m0 = VSET1((REAL)2 / (REAL)m0);
+    const V m0v = VSET1(L->m0), two_inv_m0 = VSET1(L->two_inv_m0);
     for (int u = 0; u < U; u++) {
         size_t l = l0 + (size_t)(u * VW);
         V dA = VLOADU(L->dA + l);
@@ -79,14 +81,34 @@ SUMS_FN(const WRC_CAT(NAME, _lanes) * L, size_t l0, int live, int U, int m0, con
     }
 }
 
+/* k of a vector at a cell where some lane of its group slips: bnd / |h| where the lane
+ * slips, 1 where not; only vectors (AVX2: halves) with a slipping lane divide. zero_row:
+ * k is also 0 where the bound is (f = 0). */
+static inline __attribute__((always_inline)) V SLIP_FN(const REAL *rb, V cb, V m2, V slip,
+                                                       const int zero_row)
+{
+    const V one = VSET1(1);
+    V bnd = VMUL(VLOADU(rb), cb), k = one;
+    const int bits = VANY(slip);
+    if (bits) {
+        k = VBLEND(one, VRATIO_SQRT(bnd, m2, bits), slip);
+#ifdef WRC_COUNT_DIVIDER
+        wrc__divider_lanes += WRC_DIVIDED_LANES(bits);
+#endif
+    }
+    return zero_row ? VAND(VGT(bnd, VSET1(0)), k) : k;
+}
+
 /* One group of U vectors of rows, from lane index l0; `live` are stored. zero_row: some row
- * of the chunk has a zero bound (f = 0). The loop over the cells is the kernel's time:
- * per vector and cell 4 multiply-class and 7 add-class operations (the compare and the
- * or among them) where no lane slips
- * (the slip test against rb^2 cb^2, so the bound itself is formed only where some lane
- * slips). The trailing edge column (pressure exactly 0) is peeled off the loop. One
- * function, about 75 lines: the cell loop and its accumulators, which must stay in
- * registers from the first cell to the last. */
+ * of the chunk has a zero bound (f = 0); a constant at each call, so that each case is
+ * compiled apart. The loop over the cells is the kernel's time: per vector and cell 4
+ * multiply-class and 7 add-class operations (the compare and the or among them) where no
+ * lane slips (the slip test against rb^2 cb^2, so the bound itself is formed only where
+ * some lane slips). A cell at which every lane slips takes its own path (no blend, no
+ * mask; its count is one integer for the group, added at the end: exact). The trailing
+ * edge column (pressure exactly 0) is peeled off the loop. One function, about 85 lines:
+ * the cell loop and its accumulators, which must stay in registers from the first cell to
+ * the last. */
 static inline __attribute__((always_inline)) void
 GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int live, int U,
          int zero_row, wrc_row_sum *rows, REAL *quads, REAL *area)
@@ -98,6 +120,7 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
     V dxcx[UNROLL], dxcy[UNROLL], dxcsay[UNROLL], rb2[UNROLL];
     V px[UNROLL], py[UNROLL], sfx[UNROLL], sfy[UNROLL], sfy2[UNROLL], nslip[UNROLL];
     const V zero = VSET1(0), one = VSET1(1);
+    int all_slip = 0; /* cells at which every lane of the group slips */
     for (int u = 0; u < U; u++) {
         size_t o = l0 + (size_t)(u * VW);
         V rb = VLOADU(L->rb + o);
@@ -122,23 +145,28 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
          * its division is by a positive number) */
         if (VANY(any) || zero_row) {
             const V cb = VSET1(cbt[j]);
-            for (int u = 0; u < U; u++) {
-                V bnd = VMUL(VLOADU(L->rb + l0 + (size_t)(u * VW)), cb);
-                /* only vectors (AVX2: halves) with a slipping lane divide; the others'
-                 * k is 1 (f = 0 or not, the mask below applies) */
-                V k = one;
-                const int bits = VANY(slip[u]);
-                if (bits) {
-                    k = VBLEND(one, VRATIO_SQRT(bnd, m2[u], bits), slip[u]);
+            V all = slip[0];
+            for (int u = 1; u < U; u++)
+                all = VAND(all, slip[u]);
+            if (!zero_row && VANY(all) == (1 << VW) - 1) {
+                /* every lane slips: no blend, no mask, the count kept as one integer */
+                for (int u = 0; u < U; u++) {
+                    V bnd = VMUL(VLOADU(L->rb + l0 + (size_t)(u * VW)), cb);
+                    V k = VRATIO_SQRT(bnd, m2[u], (1 << VW) - 1);
 #ifdef WRC_COUNT_DIVIDER
-                    wrc__divider_lanes += WRC_DIVIDED_LANES(bits);
+                    wrc__divider_lanes += VW;
 #endif
+                    px[u] = VMUL(k, hx[u]);
+                    py[u] = VMUL(k, hy[u]);
                 }
-                if (zero_row)
-                    k = VAND(VGT(bnd, zero), k);
-                px[u] = VMUL(k, hx[u]);
-                py[u] = VMUL(k, hy[u]);
-                nslip[u] = VADD(nslip[u], VAND(slip[u], one));
+                all_slip++;
+            } else {
+                for (int u = 0; u < U; u++) {
+                    V k = SLIP_FN(L->rb + l0 + (size_t)(u * VW), cb, m2[u], slip[u], zero_row);
+                    px[u] = VMUL(k, hx[u]);
+                    py[u] = VMUL(k, hy[u]);
+                    nslip[u] = VADD(nslip[u], VAND(slip[u], one));
+                }
             }
         } else {
             for (int u = 0; u < U; u++) {
@@ -152,6 +180,8 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
             sfy2[u] = VADD(sfy2[u], sfy[u]);
         }
     }
+    for (int u = 0; u < U; u++) /* exact: small integers */
+        nslip[u] = VADD(nslip[u], VSET1((REAL)all_slip));
     /* the trailing edge: no traction (adds nothing to the sums), slipping where h != 0 */
     {
         const V xc = VSET1(xct[m0 - 1]);
@@ -162,21 +192,48 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
             nslip[u] = VADD(nslip[u], VAND(VGT(m2, zero), one));
         }
     }
-    SUMS_FN(L, l0, live, U, m0, sfx, sfy, sfy2, nslip, rows, quads, area);
+    SUMS_FN(L, l0, live, U, sfx, sfy, sfy2, nslip, rows, quads, area);
 }
 
+/* Pass 1's rows r0..r1-1 of contact p into lanes o + r, in vectors of P##T (V or HV:
+ * the full width or half of it), the same operations lane by lane either way. */
+#define PASS1_ROWS(P, p, r0, r1, o)                                                      \
+    do {                                                                                 \
+        const P##T a_ = P##SET1((REAL)(p)->a), b_ = P##SET1((REAL)(p)->b);                  \
+        const P##T cx_ = P##SET1((REAL)(p)->cx), cy_ = P##SET1((REAL)(p)->cy);              \
+        const P##T cs_ = P##SET1((REAL)(p)->cs), scale_ = P##SET1((REAL)(p)->traction_scale); \
+        const P##T bdy_ = P##SET1((REAL)(p)->b * two_inv_n0), tim_ = P##SET1(two_inv_m0);  \
+        for (size_t r = (r0); r < (r1); r += P##W) {                                     \
+            P##T y = P##MUL(b_, P##LOADU(ybt + r)), ay = P##MUL(a_, P##LOADU(sqt + r));      \
+            P##T dx = P##MUL(ay, tim_);                                                  \
+            P##STOREU(dxcx + ((o) + r), P##MUL(dx, P##SUB(cx_, P##MUL(cs_, y))));            \
+            P##STOREU(dxcy + ((o) + r), P##MUL(dx, cy_));                                  \
+            P##STOREU(dxcsay + ((o) + r), P##MUL(P##MUL(dx, cs_), ay));                      \
+            P##STOREU(rb + ((o) + r), P##MUL(scale_, P##LOADU(rowbt + r)));                  \
+            P##STOREU(ayl + ((o) + r), ay);                                              \
+            P##STOREU(yl + ((o) + r), y);                                                \
+            P##STOREU(dA + ((o) + r), P##MUL(dx, bdy_));                                   \
+        }                                                                                \
+    } while (0)
+typedef V VT;
+
 /* Pass 1: the rows' constants of rows first..end-1 into the lane arrays, contact by
- * contact, VW rows at a time from the handle's row tables. A contact's last vector may
- * write up to VW - 1 lanes past its rows: the next contact's, which overwrites them, or
- * the padding after the last. Returns 1 if some contact has a zero bound (f = 0). */
+ * contact, a vector of rows at a time from the handle's row tables: of VW rows, or of
+ * HVW where a contact's rows then fill the vectors better (10 rows: 5 vectors of 2
+ * doubles, 3 of 4 floats, not 3 of 4 and 2 of 8, whose stores past the rows are wasted).
+ * A contact's last vector may write up to VW - 1 lanes past its rows: the next
+ * contact's, which overwrites them, or the padding after the last. Returns 1 if some
+ * contact has a zero bound (f = 0). */
 static int ROWS_FN(const wrc_config *cfg, const wrc_prepared *prep, size_t first, size_t end,
                    const WRC_CAT(NAME, _lanes) * L)
 {
     const size_t n0 = (size_t)cfg->grid_y;
     const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
     const REAL *rowbt = LANE_TABLES(cfg->tables)->rowb[cfg->bound == WRC_BOUND_PARABOLIC];
-    const V two_inv_m0 = VSET1((REAL)2 / (REAL)cfg->grid_x);
-    const REAL two_inv_n0 = (REAL)2 / (REAL)n0;
+    const REAL two_inv_m0 = (REAL)2 / (REAL)cfg->grid_x, two_inv_n0 = (REAL)2 / (REAL)n0;
+    /* lanes written for a whole contact: ceil(n0 / width) width */
+    const size_t wide = VW, narrow = HVW;
+    const int half = (n0 + narrow - 1) / narrow * narrow < (n0 + wide - 1) / wide * wide;
     int zero_row = 0;
     /* the arrays in locals: the stores cannot then be taken to change L's pointers */
     REAL *restrict dxcx = L->dxcx, *restrict dxcy = L->dxcy, *restrict dxcsay = L->dxcsay;
@@ -187,23 +244,12 @@ static int ROWS_FN(const wrc_config *cfg, const wrc_prepared *prep, size_t first
     for (size_t i = first; i < end; k++, r0 = 0) {
         const wrc_prepared *p = &prep[k];
         const size_t r1 = r0 + (end - i) < n0 ? r0 + (end - i) : n0;
-        const V a = VSET1((REAL)p->a), b = VSET1((REAL)p->b), cx = VSET1((REAL)p->cx);
-        const V cy = VSET1((REAL)p->cy), cs = VSET1((REAL)p->cs);
-        const V scale = VSET1((REAL)p->traction_scale);
-        const V bdy = VSET1((REAL)p->b * two_inv_n0);
         zero_row |= p->traction_scale == 0 || (REAL)p->traction_scale == 0;
         const size_t o = i - first - r0; /* wraps when r0 > first: o + r is the index */
-        for (size_t r = r0; r < r1; r += VW) {
-            V y = VMUL(b, VLOADU(ybt + r)), ay = VMUL(a, VLOADU(sqt + r));
-            V dx = VMUL(ay, two_inv_m0);
-            VSTOREU(dxcx + (o + r), VMUL(dx, VSUB(cx, VMUL(cs, y))));
-            VSTOREU(dxcy + (o + r), VMUL(dx, cy));
-            VSTOREU(dxcsay + (o + r), VMUL(VMUL(dx, cs), ay));
-            VSTOREU(rb + (o + r), VMUL(scale, VLOADU(rowbt + r)));
-            VSTOREU(ayl + (o + r), ay);
-            VSTOREU(yl + (o + r), y);
-            VSTOREU(dA + (o + r), VMUL(dx, bdy));
-        }
+        if (half)
+            PASS1_ROWS(HV, p, r0, r1, o);
+        else
+            PASS1_ROWS(V, p, r0, r1, o);
         i += r1 - r0;
     }
     return zero_row;
@@ -216,25 +262,39 @@ WRC_CAT(NAME, _run)(const wrc_config *cfg, const wrc_prepared *prep, size_t firs
                     wrc_row_sum *rows, REAL *S, REAL *quads, REAL *area)
 {
     const size_t len = end - first, stride = len + WRC_LANE_PAD;
-    WRC_CAT(NAME, _lanes) L = {S, S + stride, S + 2 * stride, S + 3 * stride, S + 4 * stride,
-                               S + 5 * stride, S + 6 * stride};
+    WRC_CAT(NAME, _lanes) L = {S,
+                               S + stride,
+                               S + 2 * stride,
+                               S + 3 * stride,
+                               S + 4 * stride,
+                               S + 5 * stride,
+                               S + 6 * stride,
+                               (REAL)cfg->grid_x,
+                               (REAL)2 / (REAL)cfg->grid_x};
     const int zero_row = ROWS_FN(cfg, prep, first, end, &L);
-    /* the padding lanes of a last partial vector repeat the last row */
-    for (size_t l = len; l < len + VW; l++) {
-        L.dxcx[l] = L.dxcx[len - 1];
-        L.dxcy[l] = L.dxcy[len - 1];
-        L.dxcsay[l] = L.dxcsay[len - 1];
-        L.rb[l] = L.rb[len - 1];
-        L.ay[l] = L.ay[len - 1];
-        L.y[l] = L.y[len - 1];
-        L.dA[l] = L.dA[len - 1];
-    }
+    /* the lanes of a last partial vector past the rows: zero (finite, h = 0 never slips,
+     * no area), one vector store an array */
+    const V zero = VSET1(0);
+    VSTOREU(L.dxcx + len, zero);
+    VSTOREU(L.dxcy + len, zero);
+    VSTOREU(L.dxcsay + len, zero);
+    VSTOREU(L.rb + len, zero);
+    VSTOREU(L.ay + len, zero);
+    VSTOREU(L.y + len, zero);
+    VSTOREU(L.dA + len, zero);
     /* pass 2: full groups of UNROLL vectors, then the rest one vector at a time */
     size_t l = 0;
+    if (zero_row) {
+        for (; len - l >= (size_t)(VW * UNROLL); l += VW * UNROLL)
+            GROUP_FN(cfg, &L, l, VW * UNROLL, UNROLL, 1, rows, quads, area);
+        for (; l < len; l += VW)
+            GROUP_FN(cfg, &L, l, len - l < VW ? (int)(len - l) : VW, 1, 1, rows, quads, area);
+        return;
+    }
     for (; len - l >= (size_t)(VW * UNROLL); l += VW * UNROLL)
-        GROUP_FN(cfg, &L, l, VW * UNROLL, UNROLL, zero_row, rows, quads, area);
+        GROUP_FN(cfg, &L, l, VW * UNROLL, UNROLL, 0, rows, quads, area);
     for (; l < len; l += VW)
-        GROUP_FN(cfg, &L, l, len - l < VW ? (int)(len - l) : VW, 1, zero_row, rows, quads, area);
+        GROUP_FN(cfg, &L, l, len - l < VW ? (int)(len - l) : VW, 1, 0, rows, quads, area);
 }
 
 void NAME(const wrc_config *cfg, const wrc_prepared *prep, size_t first, size_t end,
@@ -242,6 +302,11 @@ void NAME(const wrc_config *cfg, const wrc_prepared *prep, size_t first, size_t 
 {
     WRC_CAT(NAME, _run)(cfg, prep, first, end, rows, scratch, NULL, NULL);
 }
+
+/* a contact's result from its rows' summed quad (fx, fy, mz, adhered area) and area */
+#define SET_RESULT_FN(out, p, sum, total)                                                \
+    wrc__set_result(out, p, (double)(sum)[0], (double)(sum)[1], (double)(sum)[2],        \
+                    (total) > 0 ? (double)((sum)[3] / (total)) : 0.0)
 
 /* Contacts 0..count-1 whole: the rows' sums stay in the scratch (quads and areas, written
  * by vector stores), and each contact's are summed in row order in REAL, the operations
@@ -254,9 +319,27 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
     REAL *S = scratch, *area = S + WRC_LANE_ARRAYS_ROWS * stride, *quads = area + stride;
     WRC_CAT(NAME, _run)(cfg, prep, 0, len, NULL, S, quads, area);
     /* a row's four sums as one vector (GCC's vector extension: one add a row, lane by
-     * lane the IEEE additions of the scalar code) */
+     * lane the IEEE additions of the scalar code); two contacts at a time, whose chains
+     * of additions are independent (one contact's waits 3 cycles an addition) */
     typedef REAL quad __attribute__((vector_size(4 * sizeof(REAL))));
-    for (size_t k = 0; k < count; k++) {
+    size_t k = 0;
+    for (; k + 1 < count; k += 2) {
+        const REAL *q = quads + 4 * k * n0, *ar = area + k * n0;
+        quad sum = {0, 0, 0, 0}, sum2 = {0, 0, 0, 0};
+        REAL total = 0, total2 = 0;
+        for (size_t r = 0; r < n0; r++) {
+            quad row, row2;
+            memcpy(&row, q + 4 * r, sizeof row);
+            memcpy(&row2, q + 4 * (n0 + r), sizeof row2);
+            sum += row;
+            sum2 += row2;
+            total += ar[r];
+            total2 += ar[n0 + r];
+        }
+        SET_RESULT_FN(&results[k], &prep[k], sum, total);
+        SET_RESULT_FN(&results[k + 1], &prep[k + 1], sum2, total2);
+    }
+    for (; k < count; k++) {
         const REAL *q = quads + 4 * k * n0, *ar = area + k * n0;
         quad sum = {0, 0, 0, 0};
         REAL total = 0;
@@ -266,12 +349,14 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
             sum += row;
             total += ar[r];
         }
-        wrc__set_result(&results[k], &prep[k], (double)sum[0], (double)sum[1], (double)sum[2],
-                        total > 0 ? (double)(sum[3] / total) : 0.0);
+        SET_RESULT_FN(&results[k], &prep[k], sum, total);
     }
 }
 
 #undef ROWS_FN
+#undef SET_RESULT_FN
+#undef PASS1_ROWS
+#undef SLIP_FN
 #undef LANE_TABLES
 #undef WRC_DIVIDED_LANES
 #undef GROUP_FN

@@ -2,8 +2,17 @@
 /* A thin vector layer for the fast kernels: one set of names, mapped per instruction set
  * and precision before fast_kernel.h is included. Define WRC_SIMD_AVX2 or WRC_SIMD_SSE2
  * (or neither, for scalar lanes), and WRC_SIMD_FLOAT for single precision.
+ * HVT, HVW, HVSET1, HVLOADU, HVSTOREU, HVMUL, HVSUB: the same at half the width where the
+ * instruction set has one (AVX2: 128 bits; else the full width), for pass 1, whose
+ * stores of a contact's last vector past its rows are then fewer.
  * VSTORE_QUADS(q, a, b, c, d) transposes: row l's a, b, c, d to q[4 l .. 4 l + 3].
- * VRATIO_SQRT(b, m, bits) is b / sqrt(m) on the lanes that `bits` (VANY's) names. */
+ * VRATIO_SQRT(b, m, bits) is b / sqrt(m) on the lanes that `bits` (VANY's) names, formed
+ * as (b / m) sqrt(m): the division and the square root both wait only on m, so on a row's
+ * chain of cells they overlap: 24 cycles on a 128-bit half on Zen 1, against 33 for sqrt
+ * then divide (a 256-bit vector's halves pass the divider one after the other: 33 either
+ * way), for one more multiplication and one more rounding (within 1.5 ulps of b / sqrt(m)
+ * against 1). Where a lane slips m > b^2 >= 0, so b / m < 1 / b stays finite; the other
+ * lanes' values (m = 0 gives inf or NaN) are blended away. */
 #if defined(WRC_SIMD_AVX2)
 #include <immintrin.h>
 #if defined(WRC_SIMD_FLOAT)
@@ -23,18 +32,26 @@ typedef __m256 V;
 #define VAND(a, b) _mm256_and_ps(a, b)
 #define VBLEND(a, b, mask) _mm256_blendv_ps(a, b, mask) /* mask ? b : a */
 #define VANY(mask) _mm256_movemask_ps(mask)
+typedef __m128 HVT;
+#define HVW 4
+#define HVSET1(x) _mm_set1_ps(x)
+#define HVLOADU(p) _mm_loadu_ps(p)
+#define HVSTOREU(p, v) _mm_storeu_ps(p, v)
+#define HVMUL(a, b) _mm_mul_ps(a, b)
+#define HVSUB(a, b) _mm_sub_ps(a, b)
 /* b / sqrt(m) where `bits` (VANY of the lanes wanted) has any: on the 128-bit half that
  * holds them only, when the other has none (Zen 1 runs a 256-bit sqrt or division as two
  * halves); the other half's lanes are left unspecified. */
 #define VHALF_LO 0x0F
+#define VRATIO128_(b, m) _mm_mul_ps(_mm_div_ps(b, m), _mm_sqrt_ps(m))
 #define VRATIO_SQRT(b, m, bits)                                                          \
     (((bits) & VHALF_LO) && ((bits) & ~VHALF_LO)                                          \
-         ? _mm256_div_ps(b, _mm256_sqrt_ps(m))                                            \
+         ? _mm256_mul_ps(_mm256_div_ps(b, m), _mm256_sqrt_ps(m))                          \
      : ((bits) & VHALF_LO)                                                                \
-         ? _mm256_castps128_ps256(_mm_div_ps(_mm256_castps256_ps128(b),                   \
-                                             _mm_sqrt_ps(_mm256_castps256_ps128(m))))      \
-         : _mm256_insertf128_ps(b, _mm_div_ps(_mm256_extractf128_ps(b, 1),                \
-                                              _mm_sqrt_ps(_mm256_extractf128_ps(m, 1))), 1))
+         ? _mm256_castps128_ps256(                                                        \
+               VRATIO128_(_mm256_castps256_ps128(b), _mm256_castps256_ps128(m)))          \
+         : _mm256_insertf128_ps(                                                          \
+               b, VRATIO128_(_mm256_extractf128_ps(b, 1), _mm256_extractf128_ps(m, 1)), 1))
 /* VW rows' four sums (a, b, c, d: one vector each) to q as a row after row of 4 */
 #define VSTORE_QUADS(q, a, b, c, d)                                                      \
     do {                                                                             \
@@ -64,23 +81,33 @@ typedef __m256d V;
 #define VAND(a, b) _mm256_and_pd(a, b)
 #define VBLEND(a, b, mask) _mm256_blendv_pd(a, b, mask)
 #define VANY(mask) _mm256_movemask_pd(mask)
+typedef __m128d HVT;
+#define HVW 2
+#define HVSET1(x) _mm_set1_pd(x)
+#define HVLOADU(p) _mm_loadu_pd(p)
+#define HVSTOREU(p, v) _mm_storeu_pd(p, v)
+#define HVMUL(a, b) _mm_mul_pd(a, b)
+#define HVSUB(a, b) _mm_sub_pd(a, b)
 #define VHALF_LO 0x3
+#define VRATIO128_(b, m) _mm_mul_pd(_mm_div_pd(b, m), _mm_sqrt_pd(m))
 #define VRATIO_SQRT(b, m, bits)                                                          \
     (((bits) & VHALF_LO) && ((bits) & ~VHALF_LO)                                          \
-         ? _mm256_div_pd(b, _mm256_sqrt_pd(m))                                            \
+         ? _mm256_mul_pd(_mm256_div_pd(b, m), _mm256_sqrt_pd(m))                          \
      : ((bits) & VHALF_LO)                                                                \
-         ? _mm256_castpd128_pd256(_mm_div_pd(_mm256_castpd256_pd128(b),                   \
-                                             _mm_sqrt_pd(_mm256_castpd256_pd128(m))))      \
-         : _mm256_insertf128_pd(b, _mm_div_pd(_mm256_extractf128_pd(b, 1),                \
-                                              _mm_sqrt_pd(_mm256_extractf128_pd(m, 1))), 1))
+         ? _mm256_castpd128_pd256(                                                        \
+               VRATIO128_(_mm256_castpd256_pd128(b), _mm256_castpd256_pd128(m)))          \
+         : _mm256_insertf128_pd(                                                          \
+               b, VRATIO128_(_mm256_extractf128_pd(b, 1), _mm256_extractf128_pd(m, 1)), 1))
+/* by 128-bit halves (rows 0 and 2 from ab0 and cd0, 1 and 3 from ab1 and cd1): no
+ * cross-lane shuffle, which Zen 1 runs as 8 micro-ops */
 #define VSTORE_QUADS(q, a, b, c, d)                                                      \
     do {                                                                             \
         __m256d ab0_ = _mm256_unpacklo_pd(a, b), ab1_ = _mm256_unpackhi_pd(a, b);     \
         __m256d cd0_ = _mm256_unpacklo_pd(c, d), cd1_ = _mm256_unpackhi_pd(c, d);     \
-        _mm256_storeu_pd((q), _mm256_permute2f128_pd(ab0_, cd0_, 0x20));             \
-        _mm256_storeu_pd((q) + 4, _mm256_permute2f128_pd(ab1_, cd1_, 0x20));         \
-        _mm256_storeu_pd((q) + 8, _mm256_permute2f128_pd(ab0_, cd0_, 0x31));         \
-        _mm256_storeu_pd((q) + 12, _mm256_permute2f128_pd(ab1_, cd1_, 0x31));        \
+        _mm256_storeu2_m128d((q) + 8, (q), ab0_);                                    \
+        _mm256_storeu2_m128d((q) + 10, (q) + 2, cd0_);                               \
+        _mm256_storeu2_m128d((q) + 12, (q) + 4, ab1_);                               \
+        _mm256_storeu2_m128d((q) + 14, (q) + 6, cd1_);                               \
     } while (0)
 #endif
 #elif defined(WRC_SIMD_SSE2)
@@ -102,7 +129,7 @@ typedef __m128 V;
 #define VAND(a, b) _mm_and_ps(a, b)
 #define VBLEND(a, b, mask) _mm_or_ps(_mm_and_ps(mask, b), _mm_andnot_ps(mask, a))
 #define VANY(mask) _mm_movemask_ps(mask)
-#define VRATIO_SQRT(b, m, bits) VDIV(b, VSQRT(m))
+#define VRATIO_SQRT(b, m, bits) VMUL(VDIV(b, m), VSQRT(m))
 #define VSTORE_QUADS(q, a, b, c, d)                                                      \
     do {                                                                             \
         __m128 r0_ = (a), r1_ = (b), r2_ = (c), r3_ = (d);                           \
@@ -129,7 +156,7 @@ typedef __m128d V;
 #define VAND(a, b) _mm_and_pd(a, b)
 #define VBLEND(a, b, mask) _mm_or_pd(_mm_and_pd(mask, b), _mm_andnot_pd(mask, a))
 #define VANY(mask) _mm_movemask_pd(mask)
-#define VRATIO_SQRT(b, m, bits) VDIV(b, VSQRT(m))
+#define VRATIO_SQRT(b, m, bits) VMUL(VDIV(b, m), VSQRT(m))
 #define VSTORE_QUADS(q, a, b, c, d)                                                      \
     do {                                                                             \
         _mm_storeu_pd((q), _mm_unpacklo_pd(a, b));                                   \
@@ -156,6 +183,15 @@ typedef REAL V;
 #define VAND(a, b) ((a) != 0 ? (b) : (REAL)0)
 #define VBLEND(a, b, mask) ((mask) != 0 ? (b) : (a))
 #define VANY(mask) ((mask) != 0)
-#define VRATIO_SQRT(b, m, bits) VDIV(b, VSQRT(m))
+#define VRATIO_SQRT(b, m, bits) VMUL(VDIV(b, m), VSQRT(m))
 #define VSTORE_QUADS(q, a, b, c, d) ((q)[0] = (a), (q)[1] = (b), (q)[2] = (c), (q)[3] = (d))
+#endif
+#ifndef HVW /* no narrower vector: pass 1 at the full width */
+typedef V HVT;
+#define HVW VW
+#define HVSET1(x) VSET1(x)
+#define HVLOADU(p) VLOADU(p)
+#define HVSTOREU(p, v) VSTOREU(p, v)
+#define HVMUL(a, b) VMUL(a, b)
+#define HVSUB(a, b) VSUB(a, b)
 #endif
