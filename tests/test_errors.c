@@ -119,12 +119,14 @@ static void geometry_is_checked(void **state)
     wrc_solver_destroy(s);
 }
 
-/* A batch longer than the serial backend's chunk (256 contacts at 10x10): it checks every
- * contact before writing anything, preparing the first chunk from its checks (batch.c).
- * A refusal anywhere, in that chunk or past it, leaves all results untouched; a valid
- * batch gives the bits of its contacts solved one at a time (the preparation that
- * wrc_solve of one contact runs is the same code, so equality is exact). */
-enum { BATCH_N = 600 };
+/* A batch longer than the serial backend's chunk (256 contacts at 10x10) and than the
+ * contacts its workspace holds prepared (1024, batch.c): it checks every contact before
+ * writing anything, preparing the first 1024 from its checks, the rest a span at a time.
+ * A refusal anywhere, in the first chunk, span or past them, leaves all results
+ * untouched; a valid batch gives the bits of its contacts solved one at a time (the
+ * preparation that wrc_solve of one contact runs is the same code, so equality is exact),
+ * also at 20x20 (chunks of 204, spans of 1020 contacts) and under FASTSIM2. */
+enum { BATCH_N = 2600 };
 static void batch_contacts(wrc_contact *c)
 {
     test_rng rng = {test_seed("a_batch_is_checked_whole", 15)};
@@ -153,7 +155,7 @@ static void a_batch_is_checked_whole(void **state)
     static wrc_contact c[BATCH_N];
     static wrc_result r[BATCH_N], sentinel[BATCH_N], one[BATCH_N];
     batch_contacts(c);
-    const size_t bad_at[] = {0, 10, 255, 256, 300, BATCH_N - 1};
+    const size_t bad_at[] = {0, 10, 255, 256, 300, 1023, 1024, 2100, BATCH_N - 1};
     for (size_t i = 0; i < sizeof bad_at / sizeof bad_at[0]; i++) {
         size_t k = bad_at[i];
         wrc_contact keep = c[k];
@@ -172,11 +174,20 @@ static void a_batch_is_checked_whole(void **state)
         assert_memory_equal(r, sentinel, sizeof r);
         c[k] = keep;
     }
-    assert_int_equal(wrc_solve(s, c, BATCH_N, r, NULL), WRC_OK);
-    for (int k = 0; k < BATCH_N; k++)
-        assert_int_equal(wrc_solve(s, &c[k], 1, &one[k], NULL), WRC_OK);
-    assert_memory_equal(r, one, sizeof r);
     wrc_solver_destroy(s);
+    for (int variant = 0; variant < 3; variant++) {
+        wrc_options o;
+        wrc_options_init(&o);
+        o.backend = "serial";
+        o.grid_x = o.grid_y = variant == 1 ? 20 : 10;
+        o.theory = variant == 2 ? WRC_THEORY_FASTSIM2 : WRC_THEORY_FASTSIM;
+        assert_int_equal(wrc_solver_create(&o, &s, NULL), WRC_OK);
+        assert_int_equal(wrc_solve(s, c, BATCH_N, r, NULL), WRC_OK);
+        for (int k = 0; k < BATCH_N; k++)
+            assert_int_equal(wrc_solve(s, &c[k], 1, &one[k], NULL), WRC_OK);
+        assert_memory_equal(r, one, sizeof r);
+        wrc_solver_destroy(s);
+    }
 }
 
 static void null_pointers_and_empty_batch(void **state)

@@ -115,6 +115,9 @@ void wrc__solve_one(const wrc_config *cfg, const wrc_contact *c, size_t k, wrc_r
 
 #define WRC_CHUNK_CONTACTS 256
 #define WRC_CHUNK_ROWS 4096
+/* Prepared contacts a workspace holds (72 + 88 bytes each): up to this many, a batch's
+ * checks prepare it too; past it, each span is checked again as it is prepared. */
+#define WRC_HELD_CONTACTS 1024
 
 wrc_status wrc__workspace_init(const wrc_config *cfg, wrc_workspace *ws, wrc_error *err)
 {
@@ -122,8 +125,10 @@ wrc_status wrc__workspace_init(const wrc_config *cfg, wrc_workspace *ws, wrc_err
     ws->chunk = chunk < 1 ? 1 : chunk > WRC_CHUNK_CONTACTS ? WRC_CHUNK_CONTACTS : chunk;
     ws->kalker.valid = 0;
     ws->fastsim2 = ws->exact = NULL;
-    ws->prep = malloc(ws->chunk * sizeof *ws->prep);
-    ws->checked = malloc(ws->chunk * sizeof *ws->checked);
+    /* whole chunks, so that every chunk lies inside one prepared span */
+    ws->held = ws->chunk * (WRC_HELD_CONTACTS / ws->chunk > 1 ? WRC_HELD_CONTACTS / ws->chunk : 1);
+    ws->prep = malloc(ws->held * sizeof *ws->prep);
+    ws->checked = malloc(ws->held * sizeof *ws->checked);
     ws->rows = malloc(ws->chunk * (size_t)cfg->grid_y * sizeof *ws->rows);
     ws->scratch = malloc(wrc__scratch_doubles(ws->chunk * (size_t)cfg->grid_y) * sizeof(double));
     if (!ws->prep || !ws->checked || !ws->rows || !ws->scratch) {
@@ -189,7 +194,18 @@ static int fastsim2_lanes(const wrc_config *cfg, const wrc_cells *cells)
            !(cells && (cells->px || cells->py || cells->slip));
 }
 
-/* The first `prepared` contacts (at most one chunk) are in ws->prep already (as fast_batch). */
+/* Contacts from base (validated before: their checks' values again), as many as ws->prep
+ * holds, prepared into it; *span = base. Returns the end of what ws->prep now holds. */
+static size_t prepare_span(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *contacts,
+                           size_t n, size_t base, size_t *span)
+{
+    const size_t count = n - base < ws->held ? n - base : ws->held;
+    wrc__prepare_validated(cfg, &contacts[base], count, ws->checked, ws->prep, &ws->kalker);
+    *span = base;
+    return base + count;
+}
+
+/* The first `prepared` contacts (at most ws->held) are in ws->prep already (as fast_batch). */
 static void fastsim2_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *contacts,
                            size_t n, size_t k0, wrc_result *results, const wrc_cells *cells,
                            size_t prepared)
@@ -198,15 +214,15 @@ static void fastsim2_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_c
     if (fastsim2_lanes(cfg, cells)) {
         /* the lanes kernel chunk by chunk; the rows summed as wrc__fastsim2 sums them */
         const size_t n0 = (size_t)cfg->grid_y;
+        size_t span = 0; /* the contact ws->prep[0] holds */
         for (size_t base = 0; base < n; base += ws->chunk) {
             size_t count = n - base < ws->chunk ? n - base : ws->chunk;
-            if (base >= prepared) /* validated before: its checks' values again */
-                wrc__prepare_validated(cfg, &contacts[base], count, ws->checked, ws->prep,
-                                       &ws->kalker);
-            cfg->fastsim2_rows(cfg, &m->tables, ws->prep, 0, count * n0, ws->rows);
+            if (base >= prepared)
+                prepared = prepare_span(cfg, ws, contacts, n, base, &span);
+            const wrc_prepared *p = ws->prep + (base - span);
+            cfg->fastsim2_rows(cfg, &m->tables, p, 0, count * n0, ws->rows);
             for (size_t k = 0; k < count; k++)
-                wrc__finish_rows(cfg, &ws->prep[k], &ws->rows[k * n0], (int)n0,
-                                 &results[base + k]);
+                wrc__finish_rows(cfg, &p[k], &ws->rows[k * n0], (int)n0, &results[base + k]);
         }
         return;
     }
@@ -263,20 +279,20 @@ void wrc__spoil_batch(const wrc_config *cfg, size_t n, wrc_result *results,
     }
 }
 
-/* FASTSIM's fast kernel chunk by chunk. The first `prepared` contacts (at most one chunk)
- * have their Hertz parts in ws->prep already. */
+/* FASTSIM's fast kernel chunk by chunk. The first `prepared` contacts (at most ws->held)
+ * have their Hertz parts in ws->prep already; the rest are prepared a span at a time. */
 static void fast_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *contacts,
                        size_t n, wrc_result *results, size_t prepared)
 {
     /* the kernel finishes whole contacts itself (the bits of rows + wrc__finish_rows) */
     wrc_contacts_fn whole =
         cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
+    size_t span = 0; /* the contact ws->prep[0] holds */
     for (size_t base = 0; base < n; base += ws->chunk) {
         size_t count = n - base < ws->chunk ? n - base : ws->chunk;
-        if (base >= prepared) /* validated before: its checks' values again */
-            wrc__prepare_validated(cfg, &contacts[base], count, ws->checked, ws->prep,
-                                   &ws->kalker);
-        whole(cfg, ws->prep, count, &results[base], ws->scratch);
+        if (base >= prepared)
+            prepared = prepare_span(cfg, ws, contacts, n, base, &span);
+        whole(cfg, ws->prep + (base - span), count, &results[base], ws->scratch);
     }
 }
 
@@ -339,7 +355,7 @@ wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
 {
     wrc_rows_fn rows = fast_rows(cfg, cells);
     const int lanes2 = fastsim2_lanes(cfg, cells);
-    const size_t held = rows || lanes2 ? (n < ws->chunk ? n : ws->chunk) : 0;
+    const size_t held = rows || lanes2 ? (n < ws->held ? n : ws->held) : 0;
     wrc_status s = validate_prepare_first(cfg, ws, contacts, n, held, err);
     if (s)
         return s;

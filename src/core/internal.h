@@ -202,9 +202,11 @@ void wrc__solve_one(const wrc_config *cfg, const wrc_contact *c, size_t k, wrc_r
 /* Scratch for the fast kernels: a chunk of contacts' Hertz parts and row sums. Made at
  * handle creation, so that solving allocates nothing. */
 typedef struct wrc_workspace {
-    size_t chunk; /* contacts per chunk */
+    size_t chunk; /* contacts per chunk of the kernels' lane arrays */
+    size_t held;  /* contacts prep and checked hold (>= chunk): a batch of up to this many
+                     is checked and prepared in one pass, its chunks then run from prep */
     wrc_prepared *prep;
-    wrc_checked *checked; /* what validation computed on a chunk's contacts */
+    wrc_checked *checked; /* what validation computed on the held contacts */
     wrc_row_sum *rows;
     double *scratch; /* the fast kernels' lane arrays for a chunk's rows */
     wrc_kalker_cache kalker;
@@ -314,6 +316,10 @@ int wrc__prepare_in_lanes(const wrc_config *cfg);
  * where wrc__prepare_in_lanes(). */
 size_t wrc__check_prepare(const wrc_config *cfg, const wrc_contact *c, size_t first, size_t n,
                           size_t kept, wrc_prepared *p, wrc_kalker_cache *cache);
+/* The first contact in [first, n) that the fast test refuses, or n: the lanes' test where
+ * wrc__prepare_in_lanes() (kept 0: nothing prepared), else wrc__first_refused()'s. */
+size_t wrc__first_refused_by(const wrc_config *cfg, const wrc_contact *c, size_t first,
+                             size_t n);
 /* The preparation of validated contacts c[0, n) into p, by the lanes or the scalar path
  * (g: n records for the latter): the bits of wrc__prepare() on each. */
 void wrc__prepare_validated(const wrc_config *cfg, const wrc_contact *c, size_t n,
