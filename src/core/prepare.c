@@ -145,6 +145,13 @@ size_t wrc__check_prepare(const wrc_config *cfg, const wrc_contact *c, size_t fi
 #endif
 }
 
+size_t wrc__first_refused_by(const wrc_config *cfg, const wrc_contact *c, size_t first,
+                             size_t n)
+{
+    return wrc__prepare_in_lanes(cfg) ? wrc__check_prepare(cfg, c, first, n, 0, NULL, NULL)
+                                      : wrc__first_refused(c, first, n, NULL, 0);
+}
+
 void wrc__prepare_validated(const wrc_config *cfg, const wrc_contact *c, size_t n,
                             wrc_checked *g, wrc_prepared *p, wrc_kalker_cache *cache)
 {

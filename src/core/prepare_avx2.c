@@ -516,7 +516,8 @@ static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_
     while (g < groups && refused_at == SIZE_MAX) {
         const size_t at = k + 4 * g;
         const int prepared = at >= kept ? 0 : kept - at < 4 ? (int)(kept - at) : 4;
-        const int refused = first_pass(cfg, c + at, prepared, p + at, cache, &s[g]);
+        /* (kept 0, the test alone: p may be NULL, and is not offset) */
+        const int refused = first_pass(cfg, c + at, prepared, prepared ? p + at : p, cache, &s[g]);
         if (refused)
             refused_at = at + (size_t)__builtin_ctz((unsigned)refused);
         g++;
@@ -548,6 +549,6 @@ size_t wrc__check_prepare_avx2(const wrc_config *cfg, const wrc_contact *c, size
     /* the last 0 to 3: the scalar path */
     const int count = (int)(n - k);
     const int prepared = k >= kept ? 0 : kept - k < (size_t)count ? (int)(kept - k) : count;
-    const int refused = scalar_group(cfg, c + k, count, prepared, p + k, cache);
+    const int refused = scalar_group(cfg, c + k, count, prepared, prepared ? p + k : p, cache);
     return refused ? k + (size_t)__builtin_ctz((unsigned)refused) : n;
 }

@@ -173,7 +173,11 @@ wrc_status wrc_solve(wrc_solver *h, const wrc_contact *contacts, size_t n, wrc_r
                          h->ops->name);
     /* Everything is checked before anything is written, so a failure leaves no half batch. */
     for (size_t k = 0; k < n && !h->ops->caps.validates; k++) {
-        wrc_status s = wrc__validate_contact(&h->cfg, &contacts[k], k, &h->error);
+        /* the fast test over the batch (in AVX2 lanes where the kernel is AVX2); a contact
+         * it refuses gets the checks that name the field (it may still pass them) */
+        if ((k = wrc__first_refused_by(&h->cfg, contacts, k, n)) == n)
+            break;
+        wrc_status s = wrc__validate_contact_detailed(&h->cfg, &contacts[k], k, &h->error);
         if (s)
             return s;
     }
