@@ -241,11 +241,8 @@ static double executed_lanes(const slip_map *m, size_t n, const char *name, int 
     return lanes / (double)n;
 }
 
-#ifdef WRC_COUNT_DIVIDER
-/* The diagnostic build: divider lanes per contact as the kernel counted them itself, in
- * one call of n contacts on this thread (serial); -1 on a failure. */
-static double counted_lanes(wrc_kernel kernel, wrc_precision prec, int grid,
-                            const wrc_contact *c, size_t n, wrc_result *r)
+/* The serial backend's options for one kernel, precision and n x n grid. */
+static wrc_options serial_kernel_options(wrc_kernel kernel, wrc_precision prec, int grid)
 {
     wrc_options o;
     wrc_options_init(&o);
@@ -253,6 +250,16 @@ static double counted_lanes(wrc_kernel kernel, wrc_precision prec, int grid,
     o.kernel = kernel;
     o.precision = prec;
     o.grid_x = o.grid_y = grid;
+    return o;
+}
+
+#ifdef WRC_COUNT_DIVIDER
+/* The diagnostic build: divider lanes per contact as the kernel counted them itself, in
+ * one call of n contacts on this thread (serial); -1 on a failure. */
+static double counted_lanes(wrc_kernel kernel, wrc_precision prec, int grid,
+                            const wrc_contact *c, size_t n, wrc_result *r)
+{
+    wrc_options o = serial_kernel_options(kernel, prec, grid);
     wrc_solver *s;
     if (wrc_solver_create(&o, &s, NULL) != WRC_OK)
         return -1;
@@ -280,12 +287,7 @@ static double floor_seconds(const unit_costs *u, int grid, double divided)
 static double time_kernel(wrc_kernel kernel, wrc_precision prec, int grid, const wrc_contact *c,
                           size_t n, wrc_result *r, double seconds, const char **name)
 {
-    wrc_options o;
-    wrc_options_init(&o);
-    o.backend = "serial";
-    o.kernel = kernel;
-    o.precision = prec;
-    o.grid_x = o.grid_y = grid;
+    wrc_options o = serial_kernel_options(kernel, prec, grid);
     wrc_solver *s;
     wrc_error e;
     if (wrc_solver_create(&o, &s, &e) != WRC_OK) {
