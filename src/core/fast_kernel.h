@@ -230,7 +230,7 @@ static int ROWS_FN(const wrc_config *cfg, const wrc_prepared *prep, size_t first
     const size_t n0 = (size_t)cfg->grid_y;
     const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
     const REAL *rowbt = LANE_TABLES(cfg->tables)->rowb[cfg->bound == WRC_BOUND_PARABOLIC];
-    const REAL two_inv_m0 = (REAL)2 / (REAL)cfg->grid_x, two_inv_n0 = (REAL)2 / (REAL)n0;
+    const REAL two_inv_m0 = L->two_inv_m0, two_inv_n0 = (REAL)2 / (REAL)n0;
     /* lanes written for a whole contact: ceil(n0 / width) width */
     const size_t wide = VW, narrow = HVW;
     const int half = (n0 + narrow - 1) / narrow * narrow < (n0 + wide - 1) / wide * wide;

@@ -171,12 +171,12 @@ wrc_status wrc_solve(wrc_solver *h, const wrc_contact *contacts, size_t n, wrc_r
                          "the %s backend gives no per-cell output (wrc_backend_info.cells): use "
                          "one that does for plots",
                          h->ops->name);
-    /* Everything is checked before anything is written, so a failure leaves no half batch. */
-    for (size_t k = 0; k < n && !h->ops->caps.validates; k++) {
-        /* the fast test over the batch (in AVX2 lanes where the kernel is AVX2); a contact
-         * it refuses gets the checks that name the field (it may still pass them) */
-        if ((k = wrc__first_refused_by(&h->cfg, contacts, k, n)) == n)
-            break;
+    /* Everything is checked before anything is written, so a failure leaves no half batch:
+     * here the fast test over the batch (in AVX2 lanes where the kernel is AVX2), unless
+     * the backend checks it itself (caps.validates); a contact the test refuses gets the
+     * checks that name the field (it may still pass them). */
+    const size_t checked = h->ops->caps.validates ? n : 0;
+    for (size_t k = checked; (k = wrc__first_refused_by(&h->cfg, contacts, k, n)) < n; k++) {
         wrc_status s = wrc__validate_contact_detailed(&h->cfg, &contacts[k], k, &h->error);
         if (s)
             return s;
