@@ -178,17 +178,25 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean no_pr
     return evaluate(in);
 }
 
+/* Whether every reference of vr[0..n) is below limit; the first that is not is logged. */
+static int refs_below(const instance *in, const fmi2ValueReference vr[], size_t n,
+                      fmi2ValueReference limit, const char *type, const char *what)
+{
+    for (size_t k = 0; k < n; k++)
+        if (vr[k] >= limit) {
+            log_message(in, fmi2Error, "%s value reference %u is not %s here (0 to %u)",
+                        type, vr[k], what, limit - 1);
+            return 0;
+        }
+    return 1;
+}
+
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
                        const fmi2Real v[])
 {
     instance *in = c;
-    if (!in)
+    if (!in || !refs_below(in, vr, n, FIRST_OUTPUT, "Real", "an input"))
         return fmi2Error;
-    for (size_t k = 0; k < n; k++)
-        if (vr[k] >= FIRST_OUTPUT) {
-            log_message(in, fmi2Error, "value reference %u is an output", vr[k]);
-            return fmi2Error;
-        }
     for (size_t k = 0; k < n; k++)
         in->real[vr[k]] = v[k];
     return fmi2OK;
@@ -198,11 +206,8 @@ fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
                        fmi2Real v[])
 {
     instance *in = c;
-    if (!in)
+    if (!in || !refs_below(in, vr, n, N_REAL, "Real", "a variable"))
         return fmi2Error;
-    for (size_t k = 0; k < n; k++)
-        if (vr[k] >= N_REAL)
-            return fmi2Error;
     for (size_t k = 0; k < n; k++)
         v[k] = in->real[vr[k]];
     return fmi2OK;
@@ -212,11 +217,8 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
                           const fmi2Integer v[])
 {
     instance *in = c;
-    if (!in)
+    if (!in || !refs_below(in, vr, n, N_INTEGER, "Integer", "a variable"))
         return fmi2Error;
-    for (size_t k = 0; k < n; k++)
-        if (vr[k] >= N_INTEGER)
-            return fmi2Error;
     for (size_t k = 0; k < n; k++)
         in->integer[vr[k]] = v[k];
     return fmi2OK;
@@ -226,11 +228,8 @@ fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
                           fmi2Integer v[])
 {
     instance *in = c;
-    if (!in)
+    if (!in || !refs_below(in, vr, n, N_INTEGER, "Integer", "a variable"))
         return fmi2Error;
-    for (size_t k = 0; k < n; k++)
-        if (vr[k] >= N_INTEGER)
-            return fmi2Error;
     for (size_t k = 0; k < n; k++)
         v[k] = in->integer[vr[k]];
     return fmi2OK;

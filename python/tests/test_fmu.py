@@ -88,3 +88,30 @@ def test_theory_parameter_is_passed_through(wrc_cli, capsys):
             assert "options.theory" in capsys.readouterr().out
             continue
         assert abs(result["Fx"][-1]) <= 0.3 * 60000
+
+
+def test_bad_value_references_are_refused_with_a_message(tmp_path, capsys):
+    """An output set, or a reference past the last variable read, is fmi2Error (3) with the
+    reference named on the logger; the inputs stay as they were."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(wrc.fmu_path())
+    refs = {v.name: v.valueReference for v in md.modelVariables}
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(wrc.fmu_path(), str(tmp_path)),
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bad")
+    slave.instantiate()
+    try:
+        with pytest.raises(Exception, match="fmi2SetReal failed with status 3"):
+            slave.setReal([refs["xi"], refs["Fx"]], [1e-3, 1.0])
+        assert f"Real value reference {refs['Fx']} is not an input" in capsys.readouterr().out
+        assert slave.getReal([refs["xi"]]) == [0.0]
+        past = max(v.valueReference for v in md.modelVariables if v.type == "Real") + 1
+        with pytest.raises(Exception, match="fmi2GetReal failed with status 3"):
+            slave.getReal([past])
+        assert f"Real value reference {past} is not a variable" in capsys.readouterr().out
+        with pytest.raises(Exception, match="fmi2SetInteger failed with status 3"):
+            slave.setInteger([99], [1])
+        assert "Integer value reference 99 is not a variable" in capsys.readouterr().out
+    finally:
+        slave.freeInstance()
