@@ -20,6 +20,33 @@ static wrc_solver *serial(void)
     return s;
 }
 
+/* m: the default vehicle at rest, nothing else set (the caller sets speed, track, options). */
+static void default_model(sim_model *m)
+{
+    memset(m, 0, sizeof *m);
+    sim_params_default(&m->p);
+}
+
+/* Prepares m, which must accept, and gives it a serial solver. */
+static void prepare_serial(sim_model *m)
+{
+    char why[256];
+    int rc = sim_model_prepare(m, why, sizeof why);
+    if (rc != WRC_OK)
+        print_message("sim_model_prepare: %s\n", why);
+    assert_int_equal(rc, WRC_OK);
+    m->solver = serial();
+}
+
+/* steps of 1 ms (with the model's substeps) from rest; cs: the last step's contacts */
+static void run_from_rest(sim_model *m, sim_state *x, int steps, sim_contacts *cs)
+{
+    memset(x, 0, sizeof *x);
+    int sub = sim_substeps(m, 1e-3);
+    for (int i = 0; i < steps; i++)
+        assert_int_equal(sim_step(m, x, 1e-3, sub, cs), WRC_OK);
+}
+
 /* The model prepared with the default profiles, then turned into a pure cone (no contact
  * angle, no contact-angle change: no spin from the contact angle, no gravitational
  * stiffness) for the classical conical-wheelset results. */
@@ -101,8 +128,7 @@ static void pure_rolling_offset_on_a_curve(void **state)
      * balanced speed, settles with no yaw (nothing pushes it sideways) and so where both
      * wheels roll without longitudinal creep: y = -L_g R0 kappa / lambda. */
     sim_model m;
-    memset(&m, 0, sizeof m);
-    sim_params_default(&m.p);
+    default_model(&m);
     m.free_wheelset = 1;
     m.free_damping[0] = 2e5;
     m.free_damping[1] = 2e5;
@@ -179,8 +205,7 @@ static void closed_loop_stays_bounded(void **state)
     (void)state;
     /* The bogie on a straight track with the high irregularity at 30 m/s, 3 s. */
     sim_model m;
-    memset(&m, 0, sizeof m);
-    sim_params_default(&m.p);
+    default_model(&m);
     m.speed = 30.0;
     assert_true(sim_track_irregularity(&m.track, sim_irregularity_coefficient(SIM_IRREGULARITY_HIGH),
                                        SIM_BAND_MIN_M, SIM_BAND_MAX_M, 1000.0, test_seed(__func__, 7)));
@@ -359,15 +384,12 @@ static void steady_curving_matches_the_linear_theory(void **state)
      * the test takes f = 0.6: FASTSIM's linear coefficients do not depend on f (asserted
      * below), only where slip begins does. */
     sim_model m;
-    memset(&m, 0, sizeof m);
-    sim_params_default(&m.p);
+    default_model(&m);
     m.speed = 30.0;
     m.p.friction = 0.6;
     m.track.transition_length = 150.0;
     m.track.curvature = 1.0 / 5000.0;
-    char why[256];
-    assert_int_equal(sim_model_prepare(&m, why, sizeof why), WRC_OK);
-    m.solver = serial();
+    prepare_serial(&m);
     double lin[6];
     linear_steady_curving(&m, m.solver, lin);
     { /* the linear coefficients at f = 0.3 and 0.6 are the same */
@@ -381,11 +403,8 @@ static void steady_curving_matches_the_linear_theory(void **state)
                 assert_close(J6[r][k], J3[r][k], 1e-6, 1e-6 * fabs(J3[1][1]));
     }
     sim_state x;
-    memset(&x, 0, sizeof x);
     sim_contacts cs;
-    int sub = sim_substeps(&m, 1e-3);
-    for (int i = 0; i < 12000; i++) /* 5 s of transition, 7 s of curve */
-        assert_int_equal(sim_step(&m, &x, 1e-3, sub, &cs), WRC_OK);
+    run_from_rest(&m, &x, 12000, &cs); /* 5 s of transition, 7 s of curve */
     print_message("max |F| / (f N) = %.3f\n", m.ind.max_force_ratio);
     static const char *const name[] = {"y1", "psi1", "y2", "psi2", "yf", "psif"};
     for (int d = 0; d < 6; d++)
@@ -410,23 +429,16 @@ static void default_curve_within_derived_bounds(void **state)
      *  3. the leading wheelset's yaw equilibrium: its creep moment equals k_psi dpsi1 (to
      *     the damping and inertia of a steady state, 1 %), and |F| <= f N per contact. */
     sim_model m;
-    memset(&m, 0, sizeof m);
-    sim_params_default(&m.p);
+    default_model(&m);
     m.speed = 34.3;
     m.track.straight_length = 30.0;
     m.track.transition_length = 100.0;
     m.track.curvature = 1.0 / 1200.0;
     m.track.cant = 0.15;
-    char why[256];
-    assert_int_equal(sim_model_prepare(&m, why, sizeof why), WRC_OK);
-    m.solver = serial();
+    prepare_serial(&m);
     sim_state x;
-    memset(&x, 0, sizeof x);
     sim_contacts cs;
-    int sub = sim_substeps(&m, 1e-3);
-    for (int i = 0; i < 10000; i++)
-        assert_int_equal(sim_step(&m, &x, 1e-3, sub, &cs), WRC_OK);
-    assert_int_equal(sim_step(&m, &x, 1e-3, sub, &cs), WRC_OK); /* cs: this state's contacts */
+    run_from_rest(&m, &x, 10001, &cs);
     const sim_params *p = &m.p;
     const double a = p->semi_wheelbase, kap = m.track.curvature;
     const double kpsi = 2 * p->primary_kx * p->primary_semi_spacing * p->primary_semi_spacing;
@@ -465,21 +477,15 @@ static void the_body_share_reaches_the_rails(void **state)
      * its share of the body: sum of the wheel-rail lateral forces = (2 m_w + m_f + m_b) a_u.
      * (Without the body's share it would be 28 % short.) 1200 m, 150 mm, 40 m/s. */
     sim_model m;
-    memset(&m, 0, sizeof m);
-    sim_params_default(&m.p);
+    default_model(&m);
     m.speed = 40.0;
     m.track.transition_length = 100.0;
     m.track.curvature = 1.0 / 1200.0;
     m.track.cant = 0.15;
-    char why[256];
-    assert_int_equal(sim_model_prepare(&m, why, sizeof why), WRC_OK);
-    m.solver = serial();
+    prepare_serial(&m);
     sim_state x;
-    memset(&x, 0, sizeof x);
     sim_contacts cs;
-    int sub = sim_substeps(&m, 1e-3);
-    for (int i = 0; i < 8001; i++)
-        assert_int_equal(sim_step(&m, &x, 1e-3, sub, &cs), WRC_OK);
+    run_from_rest(&m, &x, 8001, &cs);
     const sim_params *p = &m.p;
     double au = m.speed * m.speed * m.track.curvature - 9.81 * m.track.cant / 1.5;
     double mass = 2 * p->wheelset_mass + p->frame_mass + p->body_mass_share;
@@ -715,8 +721,7 @@ static void degenerate_runs_get_a_clear_error(void **state)
     assert_int_equal(sim_run(&c, NULL, NULL, &o, &ls, why, sizeof why), SIM_RUN_BAD_CONFIG);
     print_message("%s\n", why);
     sim_model m;
-    memset(&m, 0, sizeof m);
-    sim_params_default(&m.p);
+    default_model(&m);
     for (double v = 1e-300; v < 1; v *= 1e7) {
         m.speed = v;
         assert_int_equal(sim_substeps(&m, 1e-3), SIM_MAX_SUBSTEPS + 1);
@@ -767,14 +772,11 @@ static void profiles_kinematic_wavelength(void **state)
      * the amplitudes seen, widened by the 3 % the cone's test allows for inertia and creep. */
     const sim_profiles *pr = shared_profiles();
     sim_model m;
-    memset(&m, 0, sizeof m);
-    sim_params_default(&m.p);
+    default_model(&m);
     m.free_wheelset = 1;
     m.speed = 3.0;
     m.profiles = pr;
-    char why[256];
-    assert_int_equal(sim_model_prepare(&m, why, sizeof why), WRC_OK);
-    m.solver = serial();
+    prepare_serial(&m);
     sim_state x;
     memset(&x, 0, sizeof x);
     x.q[0] = 2e-3;
@@ -855,8 +857,7 @@ static void check_wheel(const sim_model *m, const sim_contacts *cs, int wheel, i
 static void flange_run(double y0, double push, int *flange_steps, int *two_steps)
 {
     sim_model m;
-    memset(&m, 0, sizeof m);
-    sim_params_default(&m.p);
+    default_model(&m);
     m.free_wheelset = 1;
     m.speed = 10.0;
     m.free_damping[0] = 2e5;
@@ -864,9 +865,7 @@ static void flange_run(double y0, double push, int *flange_steps, int *two_steps
     m.free_yaw_stiffness = 1e7;
     m.free_lateral_force = push;
     m.profiles = shared_profiles();
-    char why[256];
-    assert_int_equal(sim_model_prepare(&m, why, sizeof why), WRC_OK);
-    m.solver = serial();
+    prepare_serial(&m);
     sim_state x;
     memset(&x, 0, sizeof x);
     x.q[0] = y0;
@@ -946,23 +945,17 @@ static void profiles_default_curve_within_derived_bounds(void **state)
      * (kinematics and friction only; docs/vehicle.md): here on S1002/UIC60, with each
      * wheel's creep moment bound taken over all of its points. */
     sim_model m;
-    memset(&m, 0, sizeof m);
-    sim_params_default(&m.p);
+    default_model(&m);
     m.profiles = shared_profiles();
     m.speed = 34.3;
     m.track.straight_length = 30.0;
     m.track.transition_length = 100.0;
     m.track.curvature = 1.0 / 1200.0;
     m.track.cant = 0.15;
-    char why[256];
-    assert_int_equal(sim_model_prepare(&m, why, sizeof why), WRC_OK);
-    m.solver = serial();
+    prepare_serial(&m);
     sim_state x;
-    memset(&x, 0, sizeof x);
     sim_contacts cs;
-    int sub = sim_substeps(&m, 1e-3);
-    for (int i = 0; i < 8000; i++)
-        assert_int_equal(sim_step(&m, &x, 1e-3, sub, &cs), WRC_OK);
+    run_from_rest(&m, &x, 8000, &cs);
     const sim_params *p = &m.p;
     const double a = p->semi_wheelbase, kap = m.track.curvature;
     const double kpsi = 2 * p->primary_kx * p->primary_semi_spacing * p->primary_semi_spacing;
