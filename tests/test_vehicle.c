@@ -466,6 +466,8 @@ static void default_curve_within_derived_bounds(void **state)
     for (int k = 0; k < 4; k++)
         assert_true(hypot(cs.r[k].fx, cs.r[k].fy) <= p->friction * cs.c[k].load * (1 + 1e-12));
     assert_false(cs.flange[0] || cs.flange[1]);
+    for (int k = 0; k < 4; k++) /* a mean of the samples never exceeds their largest */
+        assert_true(m.ind.y_over_q_2m[k].max <= m.ind.max_y_over_q[k] + 1e-12);
     wrc_solver_destroy(m.solver);
 }
 
@@ -977,6 +979,64 @@ static void profiles_default_curve_within_derived_bounds(void **state)
     wrc_solver_destroy(m.solver);
 }
 
+/* Feeds v(s) held over pieces of random length (0 to 0.23 m, so pieces span bin edges) from
+ * s = 0 to length, each piece at v of its midpoint; the breaks listed are piece edges too. */
+static void feed(sim_sliding_mean *m, double (*v)(double), double length, const double *breaks,
+                 int n_breaks, test_rng *rng)
+{
+    double s = 0.0;
+    int b = 0;
+    while (s < length) {
+        double e = fmin(s + rng_uniform(rng, 0.0, 0.23), length);
+        if (b < n_breaks && e >= breaks[b])
+            e = breaks[b++];
+        sim_sliding_mean_add(m, v((s + e) / 2), e - s);
+        s = e;
+    }
+}
+static double constant(double s) { (void)s; return 0.7; }
+static double box(double s) { return s >= 3.0 && s < 3.5 ? 1.0 : 0.0; }
+static double ramp(double s) { return s; }
+
+static void sliding_mean_of_known_signals(void **state)
+{
+    (void)state;
+    /* Truths: the mean of a constant is it; a box of height 1 and 0.5 m lies whole in some
+     * 2 m window, so the largest mean is 0.5 / 2; the midpoint rule is exact for a ramp, and
+     * its largest window is the last, [L - 2, L], mean L - 1. Every window ends on a 0.1 m
+     * bin edge. The bounds are rounding: about 100 pieces and 20 bins, each a few ulps. */
+    test_rng rng = {test_seed(__func__, 11)};
+    sim_sliding_mean m;
+    sim_sliding_mean_reset(&m);
+    sim_sliding_mean_add(&m, 5.0, 1.95); /* no whole window yet */
+    sim_sliding_mean_add(&m, 5.0, 0.0);
+    sim_sliding_mean_add(&m, 5.0, NAN); /* no distance: ignored */
+    assert_true(isnan(m.max));
+    sim_sliding_mean_add(&m, 5.0, 0.06); /* 2.01 m: one (bin edges are rounded, to 1e-15 m) */
+    assert_close(m.max, 5.0, 1e-14, 0);
+
+    sim_sliding_mean_reset(&m);
+    feed(&m, constant, 10.0, NULL, 0, &rng);
+    assert_close(m.max, 0.7, 1e-14, 0);
+
+    sim_sliding_mean_reset(&m);
+    const double edges[] = {3.0, 3.5};
+    feed(&m, box, 10.0, edges, 2, &rng);
+    assert_close(m.max, 0.25, 1e-14, 0);
+
+    sim_sliding_mean_reset(&m); /* to 9.05 m: the last whole window is [7, 9] */
+    const double window[] = {7.0, 9.0};
+    feed(&m, ramp, 9.05, window, 2, &rng);
+    assert_close(m.max, 8.0, 1e-13, 0);
+
+    /* a lifted wheel in the run (an infinite Y/Q) stays infinite, never NaN */
+    sim_sliding_mean_reset(&m);
+    sim_sliding_mean_add(&m, 0.1, 3.0);
+    sim_sliding_mean_add(&m, INFINITY, 0.01);
+    sim_sliding_mean_add(&m, 0.1, 3.0);
+    assert_true(isinf(m.max));
+}
+
 /* "profiles" runs only the real-profile tests, "cone" all the others (ctest runs both as
  * two tests, the profiles' labelled slow: minutes under the sanitizers); no argument: all. */
 int main(int argc, char **argv)
@@ -996,6 +1056,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(halving_the_step_converges),
         cmocka_unit_test(halving_the_substep_converges_on_profiles),
         cmocka_unit_test(derailment_is_flagged),
+        cmocka_unit_test(sliding_mean_of_known_signals),
         cmocka_unit_test(trace_is_buffered_and_timed_apart),
         cmocka_unit_test(degenerate_runs_get_a_clear_error),
         cmocka_unit_test(profiles_centred_stays_centred),

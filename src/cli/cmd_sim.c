@@ -228,6 +228,10 @@ static void print_summary(const sim_args *s, const sim_summary *o)
     printf("%-34s %.3f %.3f %.3f %.3f (Nadal limit %.3f)\n", "max Y/Q 1L 1R 2L 2R",
            o->ind.max_y_over_q[0], o->ind.max_y_over_q[1], o->ind.max_y_over_q[2],
            o->ind.max_y_over_q[3], o->nadal_limit);
+    printf("%-34s", "max Y/Q, 2 m sliding mean");
+    for (int k = 0; k < 4; k++)
+        printf(" %.3f", o->ind.y_over_q_2m[k].max); /* nan: the run was shorter than 2 m */
+    printf(o->nadal_exceeded_2m ? " (above Nadal's limit)\n" : "\n");
     printf("%-34s %.3f\n", "max wheel unloading dQ/Q", o->ind.max_unloading);
     printf("%-34s %.4f\n", "max |F| / (f N)", o->ind.max_force_ratio);
     printf("%-34s %s\n", "derailment", o->derailment ? "YES" : "no");
@@ -272,6 +276,12 @@ static int write_json(const char *path, const sim_args *s, const cli_contact_arg
             o->derailment ? "true" : "false", o->final_state.q[1], o->final_state.q[3],
             o->final_state.q[0], o->final_state.q[2], o->final_contacts.r[0].fx,
             o->final_contacts.r[1].fx, o->final_contacts.r[0].fy, o->final_contacts.r[1].fy);
+    fprintf(j, "\"max_y_over_q_2m\": ["); /* null: no whole 2 m run, or a lifted wheel */
+    for (int k = 0; k < 4; k++) {
+        double v = o->ind.y_over_q_2m[k].max;
+        fprintf(j, isfinite(v) ? "%s%.4f" : "%snull", k ? ", " : "", v);
+    }
+    fprintf(j, "], \"nadal_exceeded_2m\": %s, ", o->nadal_exceeded_2m ? "true" : "false");
     fprintf(j,
             "\"geometry\": \"%s\", \"table_build_s\": %.4f, \"equivalent_conicity_3mm\": %.4f, "
             "\"flange_contact_shift_m\": %.4e, \"geometry_latency_s\": {\"median\": %.4e, "

@@ -280,8 +280,10 @@ static void summarise(const sim_config *c, const sim_model *m, run_buffers *b, s
     double tb = tan(m->p.flange_angle), mu = m->p.friction;
     out->nadal_limit = (tb - mu) / (1.0 + mu * tb);
     out->flange_passed_shift = m->p.flange_clearance + m->p.flange_height / tb;
-    for (int k = 0; k < 4; k++)
+    for (int k = 0; k < 4; k++) {
         out->nadal_exceeded |= m->ind.max_y_over_q[k] > out->nadal_limit;
+        out->nadal_exceeded_2m |= m->ind.y_over_q_2m[k].max > out->nadal_limit;
+    }
     out->flange_passed = m->ind.max_shift > out->flange_passed_shift || out->left_track;
     out->derailment = out->nadal_exceeded || out->flange_passed;
     out->series.n = out->series.t ? n : 0;

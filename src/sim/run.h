@@ -78,6 +78,8 @@ typedef struct sim_summary {
     double nadal_limit;                /* (tan beta - mu) / (1 + mu tan beta) */
     double flange_passed_shift;        /* clearance + flange height / tan beta [m] */
     int nadal_exceeded, flange_passed, left_track, derailment;
+    int nadal_exceeded_2m;             /* the 2 m sliding mean of Y/Q above Nadal's limit
+                                          (EN 14363's reading; not in `derailment`) */
     double left_track_time;
     sim_state final_state;             /* after the last step */
     sim_contacts final_contacts;       /* at the start of the last step */

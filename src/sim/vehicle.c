@@ -298,9 +298,48 @@ int sim_substeps(const sim_model *m, double dt)
     return n < 1 ? 1 : (int)n;
 }
 
+void sim_sliding_mean_reset(sim_sliding_mean *m)
+{
+    memset(m, 0, sizeof *m);
+    m->max = NAN;
+}
+
+void sim_sliding_mean_add(sim_sliding_mean *m, double value, double distance)
+{
+    const double width = SIM_MEAN_WINDOW_M / SIM_MEAN_BINS;
+    if (!(distance > 0 && distance < INFINITY))
+        return;
+    for (;;) {
+        double room = width - m->filled;
+        if (distance < room) {
+            if (distance > 0) { /* an infinite value times 0 m would be NaN */
+                m->open += value * distance;
+                m->filled += distance;
+            }
+            return;
+        }
+        /* the bin closes here, exactly at its width (no rounding drift of filled) */
+        m->bin[m->next] = m->open + value * room;
+        m->next = (m->next + 1) % SIM_MEAN_BINS;
+        m->open = m->filled = 0.0;
+        distance -= room;
+        if (m->done < SIM_MEAN_BINS)
+            m->done++;
+        if (m->done == SIM_MEAN_BINS) { /* a whole window: summed afresh, no drift */
+            double sum = 0.0;
+            for (int k = 0; k < SIM_MEAN_BINS; k++)
+                sum += m->bin[k];
+            double mean = sum / SIM_MEAN_WINDOW_M;
+            m->max = isnan(m->max) || mean > m->max ? mean : m->max;
+        }
+    }
+}
+
 void sim_indicators_reset(sim_indicators *ind)
 {
     memset(ind, 0, sizeof *ind);
+    for (int k = 0; k < 4; k++)
+        sim_sliding_mean_reset(&ind->y_over_q_2m[k]);
 }
 
 /* The bodies' state at one RK4 stage. */
@@ -682,6 +721,9 @@ static void update_indicators(sim_model *m, const sim_contacts *cs, double h)
     for (int k = 0; k < 2 * n_ws; k++) {
         double q = cs->wheel_vertical[k];
         ind->max_y_over_q[k] = fmax(ind->max_y_over_q[k], cs->wheel_lateral[k] / q);
+        /* a lifted wheel (Q = 0) counts as an unbounded Y/Q in the mean, not as 0/0 */
+        double y_over_q = q > 0 ? cs->wheel_lateral[k] / q : INFINITY;
+        sim_sliding_mean_add(&ind->y_over_q_2m[k], y_over_q, m->speed * h);
         ind->max_unloading = fmax(ind->max_unloading, (m->p.wheel_load - q) / m->p.wheel_load);
     }
     for (int k = 0; k < cs->n; k++) {

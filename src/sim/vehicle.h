@@ -96,9 +96,25 @@ typedef struct sim_contacts {
     int slender;              /* contacts passed at Kalker's table end (a/b beyond 10) */
 } sim_contacts;
 
+/* A sliding mean over SIM_MEAN_WINDOW_M of track, advanced in bins of
+ * SIM_MEAN_WINDOW_M / SIM_MEAN_BINS (EN 14363 takes Y/Q as a 2 m sliding mean). */
+#define SIM_MEAN_WINDOW_M 2.0
+#define SIM_MEAN_BINS 20
+typedef struct sim_sliding_mean {
+    double bin[SIM_MEAN_BINS]; /* the signal's integral over each of the last bins [m] */
+    double open;               /* its integral over the bin being filled [m] */
+    double filled;             /* how far that bin is filled [m] */
+    int done, next;            /* bins completed (up to SIM_MEAN_BINS), the ring's next slot */
+    double max;                /* largest mean over a whole window; NaN before the first */
+} sim_sliding_mean;
+void sim_sliding_mean_reset(sim_sliding_mean *m);
+/* The signal held at value over the next distance metres of track. */
+void sim_sliding_mean_add(sim_sliding_mean *m, double value, double distance);
+
 /* Safety indicators accumulated by sim_step (reset with sim_indicators_reset). */
 typedef struct sim_indicators {
-    double max_y_over_q[4];   /* largest Y/Q per wheel */
+    double max_y_over_q[4];   /* largest Y/Q per wheel, instantaneous */
+    sim_sliding_mean y_over_q_2m[4]; /* Y/Q per wheel, its 2 m sliding mean (.max: largest) */
     double max_unloading;     /* largest (Q0 - Q) / Q0 over the wheels */
     double max_shift;         /* largest |y_rel| of either wheelset [m] */
     double max_force_ratio;   /* largest |F| / (f N) */
