@@ -42,6 +42,20 @@
 #define F2_ANDNOT(a, b) ((a) != 0 ? (REAL)0 : (b))
 #endif
 
+#if defined(WRC_SIMD_AVX2) && defined(__GNUC__)
+/* The blend as one instruction: GCC 12 folds _mm256_blendv_pd into a select on the mask's
+ * sign and rebuilds that sign with a compare against 0 before each blend (vpcmpgtq),
+ * an instruction more a blend. The same select either way (mask ? b : a, lane by lane). */
+static inline __m256d F2_FN(_blendv)(__m256d a, __m256d b, __m256d mask)
+{
+    __m256d r;
+    __asm__("vblendvpd %3, %2, %1, %0" : "=x"(r) : "x"(a), "x"(b), "x"(mask));
+    return r;
+}
+#undef VBLEND
+#define VBLEND(a, b, mask) F2_FN(_blendv)(a, b, mask)
+#endif
+
 /* A vector of rows' constants and walks (state at the last traction point, cell sums). */
 typedef struct {
     V dpx, dpy0, dpy1ay, kr, kr2, invk, ay, y, dx, hdx, k3cs, ca, cb, cx, cy, cs;
