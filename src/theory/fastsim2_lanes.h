@@ -58,7 +58,7 @@ static inline __m256d F2_FN(_blendv)(__m256d a, __m256d b, __m256d mask)
 
 /* A vector of rows' constants and walks (state at the last traction point, cell sums). */
 typedef struct {
-    V dpx, dpy0, dpy1ay, kr, kr2, invk, ay, y, dx, hdx, k3cs, ca, cb, cx, cy, cs;
+    V dpx, dpy0, dpy1ay, kr, kr2, invk, ay, y, dx, cx, cy, cs;
     V kf2du2, kf2x2; /* crossing()'s k^2 rowf^2 times du^2, and times 2 */
 } F2_FN(_rowc);
 typedef struct {
@@ -140,7 +140,6 @@ F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_pre
     /* no friction: the scalar row's result, the lane a quiet stand-in */
     const V live = VGT(kr, zero);
     G->live[u] = (int)VANY(live);
-    const V k3 = VMUL(VMUL(VMUL(dx, dx), dx), VSET1(1.0 / 12.0));
     const V k = VBLEND(one, kk, live);
     K->kr = VBLEND(one, kr, live);
     K->invk = VBLEND(one, VDIV(one, kr), live);
@@ -149,10 +148,7 @@ F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_pre
     K->dpy0 = VAND(live, VMUL(ndx, cy));
     K->dpy1ay = VMUL(VAND(live, VMUL(ndx, VMUL(cs, VSET1(0.5)))), ay);
     K->kr2 = VMUL(K->kr, K->kr);
-    K->k3cs = VAND(live, VMUL(k3, cs));
-    K->ca = VAND(live, VMUL(VMUL(VSET1(2.0), k3), cy));
-    K->cb = VAND(live, VMUL(VMUL(VSET1(1.5), k3), cs));
-    K->ay = ay, K->y = y, K->dx = dx, K->hdx = VMUL(VSET1(0.5), dx);
+    K->ay = ay, K->y = y, K->dx = dx;
     K->cx = cx, K->cy = cy, K->cs = cs;
     const V kf2 = VMUL(VMUL(VMUL(k, k), rowf), rowf);
     K->kf2du2 = VMUL(VMUL(kf2, VSET1(t->two_inv_m)), VSET1(t->two_inv_m));
@@ -392,14 +388,20 @@ F2_FN(_adhere)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K, const F2_FN
         h->fx = W->fx, h->fy = W->fy, h->mz = W->mz, h->adh = W->adh;
         return;
     }
+    /* row_setup's hdx, k3cs, ca and cb, formed here only (a lane without friction never
+     * adheres after a slip; its sums are the scalar row's) */
+    const V hdx = VMUL(VSET1(0.5), K->dx);
+    const V k3 = VMUL(VMUL(VMUL(K->dx, K->dx), K->dx), VSET1(1.0 / 12.0));
+    const V k3cs = VMUL(k3, K->cs), ca = VMUL(VMUL(VSET1(2.0), k3), K->cy);
+    const V cb = VMUL(VMUL(VSET1(1.5), k3), K->cs);
     const V sx = VADD(W->px, h->hx), sy = VADD(W->py, h->hy);
-    h->fx = VADD(W->fx, VMUL(K->hdx, sx));
-    const V tfy = VADD(W->fy, VMUL(K->hdx, sy));
-    const V tmz = VADD(W->mz, VMUL(K->hdx, VSUB(VADD(VMUL(h->x0, W->py), VMUL(h->x1, h->hy)),
+    h->fx = VADD(W->fx, VMUL(hdx, sx));
+    const V tfy = VADD(W->fy, VMUL(hdx, sy));
+    const V tmz = VADD(W->mz, VMUL(hdx, VSUB(VADD(VMUL(h->x0, W->py), VMUL(h->x1, h->hy)),
                                                VMUL(K->y, sx))));
-    h->fy = VBLEND(VSUB(tfy, K->k3cs), tfy, W->slipping);
-    h->mz = VBLEND(VSUB(tmz, VADD(K->ca, VMUL(K->cb, h->xs))), tmz, W->slipping);
-    h->adh = VADD(W->adh, VBLEND(K->dx, K->hdx, W->slipping));
+    h->fy = VBLEND(VSUB(tfy, k3cs), tfy, W->slipping);
+    h->mz = VBLEND(VSUB(tmz, VADD(ca, VMUL(cb, h->xs))), tmz, W->slipping);
+    h->adh = VADD(W->adh, VBLEND(K->dx, hdx, W->slipping));
 }
 
 /* Cell i's walk where a vector's lanes adhere (the candidate and the adhesion path's sums),
