@@ -86,13 +86,17 @@ F2_FN(_inputs)(const wrc_fastsim2_tables *t, const wrc_prepared *prep, size_t k0
     static const double iota[8] = {0, 1, 2, 3, 4, 5, 6, 7};
     const size_t n0 = (size_t)t->grid_y;
     const wrc_prepared *p0 = &prep[k0], *p1 = (k0 + 1) * n0 < end ? p0 + 1 : p0;
-    const V next = VGT(VLOADU(iota), VSET1((double)(n0 - r0) - 0.5)); /* lanes of p1 */
-    in[0] = VBLEND(VSET1(p0->a), VSET1(p1->a), next);
-    in[1] = VBLEND(VSET1(p0->b), VSET1(p1->b), next);
-    in[2] = VBLEND(VSET1(p0->traction_scale), VSET1(p1->traction_scale), next);
-    in[3] = VBLEND(VSET1(p0->cx), VSET1(p1->cx), next);
-    in[4] = VBLEND(VSET1(p0->cy), VSET1(p1->cy), next);
-    in[5] = VBLEND(VSET1(p0->cs), VSET1(p1->cs), next);
+    in[0] = VSET1(p0->a), in[1] = VSET1(p0->b), in[2] = VSET1(p0->traction_scale);
+    in[3] = VSET1(p0->cx), in[4] = VSET1(p0->cy), in[5] = VSET1(p0->cs);
+    if (r0 + VW > n0) { /* the vector runs into the next contact's rows: lanes of p1 */
+        const V next = VGT(VLOADU(iota), VSET1((double)(n0 - r0) - 0.5));
+        in[0] = VBLEND(in[0], VSET1(p1->a), next);
+        in[1] = VBLEND(in[1], VSET1(p1->b), next);
+        in[2] = VBLEND(in[2], VSET1(p1->traction_scale), next);
+        in[3] = VBLEND(in[3], VSET1(p1->cx), next);
+        in[4] = VBLEND(in[4], VSET1(p1->cy), next);
+        in[5] = VBLEND(in[5], VSET1(p1->cs), next);
+    }
     in[6] = VLOADU(t->eta + r0);
     in[7] = VLOADU(t->sq + r0);
     in[8] = VLOADU(t->rowf + r0);
