@@ -42,9 +42,23 @@
 #define F2_ANDNOT(a, b) ((a) != 0 ? (REAL)0 : (b))
 #endif
 
+#if defined(WRC_SIMD_AVX2) && defined(__GNUC__)
+/* The blend as one instruction: GCC 12 folds _mm256_blendv_pd into a select on the mask's
+ * sign and rebuilds that sign with a compare against 0 before each blend (vpcmpgtq),
+ * an instruction more a blend. The same select either way (mask ? b : a, lane by lane). */
+static inline __m256d F2_FN(_blendv)(__m256d a, __m256d b, __m256d mask)
+{
+    __m256d r;
+    __asm__("vblendvpd %3, %2, %1, %0" : "=x"(r) : "x"(a), "x"(b), "x"(mask));
+    return r;
+}
+#undef VBLEND
+#define VBLEND(a, b, mask) F2_FN(_blendv)(a, b, mask)
+#endif
+
 /* A vector of rows' constants and walks (state at the last traction point, cell sums). */
 typedef struct {
-    V dpx, dpy0, dpy1ay, kr, kr2, invk, ay, y, dx, hdx, k3cs, ca, cb, cx, cy, cs;
+    V dpx, dpy0, dpy1ay, kr, kr2, invk, ay, y, dx, cx, cy, cs;
     V kf2du2, kf2x2; /* crossing()'s k^2 rowf^2 times du^2, and times 2 */
 } F2_FN(_rowc);
 typedef struct {
@@ -72,13 +86,17 @@ F2_FN(_inputs)(const wrc_fastsim2_tables *t, const wrc_prepared *prep, size_t k0
     static const double iota[8] = {0, 1, 2, 3, 4, 5, 6, 7};
     const size_t n0 = (size_t)t->grid_y;
     const wrc_prepared *p0 = &prep[k0], *p1 = (k0 + 1) * n0 < end ? p0 + 1 : p0;
-    const V next = VGT(VLOADU(iota), VSET1((double)(n0 - r0) - 0.5)); /* lanes of p1 */
-    in[0] = VBLEND(VSET1(p0->a), VSET1(p1->a), next);
-    in[1] = VBLEND(VSET1(p0->b), VSET1(p1->b), next);
-    in[2] = VBLEND(VSET1(p0->traction_scale), VSET1(p1->traction_scale), next);
-    in[3] = VBLEND(VSET1(p0->cx), VSET1(p1->cx), next);
-    in[4] = VBLEND(VSET1(p0->cy), VSET1(p1->cy), next);
-    in[5] = VBLEND(VSET1(p0->cs), VSET1(p1->cs), next);
+    in[0] = VSET1(p0->a), in[1] = VSET1(p0->b), in[2] = VSET1(p0->traction_scale);
+    in[3] = VSET1(p0->cx), in[4] = VSET1(p0->cy), in[5] = VSET1(p0->cs);
+    if (r0 + VW > n0) { /* the vector runs into the next contact's rows: lanes of p1 */
+        const V next = VGT(VLOADU(iota), VSET1((double)(n0 - r0) - 0.5));
+        in[0] = VBLEND(in[0], VSET1(p1->a), next);
+        in[1] = VBLEND(in[1], VSET1(p1->b), next);
+        in[2] = VBLEND(in[2], VSET1(p1->traction_scale), next);
+        in[3] = VBLEND(in[3], VSET1(p1->cx), next);
+        in[4] = VBLEND(in[4], VSET1(p1->cy), next);
+        in[5] = VBLEND(in[5], VSET1(p1->cs), next);
+    }
     in[6] = VLOADU(t->eta + r0);
     in[7] = VLOADU(t->sq + r0);
     in[8] = VLOADU(t->rowf + r0);
@@ -126,7 +144,6 @@ F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_pre
     /* no friction: the scalar row's result, the lane a quiet stand-in */
     const V live = VGT(kr, zero);
     G->live[u] = (int)VANY(live);
-    const V k3 = VMUL(VMUL(VMUL(dx, dx), dx), VSET1(1.0 / 12.0));
     const V k = VBLEND(one, kk, live);
     K->kr = VBLEND(one, kr, live);
     K->invk = VBLEND(one, VDIV(one, kr), live);
@@ -135,10 +152,7 @@ F2_FN(_setup)(const wrc_config *cfg, const wrc_fastsim2_tables *t, const wrc_pre
     K->dpy0 = VAND(live, VMUL(ndx, cy));
     K->dpy1ay = VMUL(VAND(live, VMUL(ndx, VMUL(cs, VSET1(0.5)))), ay);
     K->kr2 = VMUL(K->kr, K->kr);
-    K->k3cs = VAND(live, VMUL(k3, cs));
-    K->ca = VAND(live, VMUL(VMUL(VSET1(2.0), k3), cy));
-    K->cb = VAND(live, VMUL(VMUL(VSET1(1.5), k3), cs));
-    K->ay = ay, K->y = y, K->dx = dx, K->hdx = VMUL(VSET1(0.5), dx);
+    K->ay = ay, K->y = y, K->dx = dx;
     K->cx = cx, K->cy = cy, K->cs = cs;
     const V kf2 = VMUL(VMUL(VMUL(k, k), rowf), rowf);
     K->kf2du2 = VMUL(VMUL(kf2, VSET1(t->two_inv_m)), VSET1(t->two_inv_m));
@@ -378,14 +392,20 @@ F2_FN(_adhere)(const wrc_fastsim2_tables *t, const F2_FN(_rowc) * K, const F2_FN
         h->fx = W->fx, h->fy = W->fy, h->mz = W->mz, h->adh = W->adh;
         return;
     }
+    /* row_setup's hdx, k3cs, ca and cb, formed here only (a lane without friction never
+     * adheres after a slip; its sums are the scalar row's) */
+    const V hdx = VMUL(VSET1(0.5), K->dx);
+    const V k3 = VMUL(VMUL(VMUL(K->dx, K->dx), K->dx), VSET1(1.0 / 12.0));
+    const V k3cs = VMUL(k3, K->cs), ca = VMUL(VMUL(VSET1(2.0), k3), K->cy);
+    const V cb = VMUL(VMUL(VSET1(1.5), k3), K->cs);
     const V sx = VADD(W->px, h->hx), sy = VADD(W->py, h->hy);
-    h->fx = VADD(W->fx, VMUL(K->hdx, sx));
-    const V tfy = VADD(W->fy, VMUL(K->hdx, sy));
-    const V tmz = VADD(W->mz, VMUL(K->hdx, VSUB(VADD(VMUL(h->x0, W->py), VMUL(h->x1, h->hy)),
+    h->fx = VADD(W->fx, VMUL(hdx, sx));
+    const V tfy = VADD(W->fy, VMUL(hdx, sy));
+    const V tmz = VADD(W->mz, VMUL(hdx, VSUB(VADD(VMUL(h->x0, W->py), VMUL(h->x1, h->hy)),
                                                VMUL(K->y, sx))));
-    h->fy = VBLEND(VSUB(tfy, K->k3cs), tfy, W->slipping);
-    h->mz = VBLEND(VSUB(tmz, VADD(K->ca, VMUL(K->cb, h->xs))), tmz, W->slipping);
-    h->adh = VADD(W->adh, VBLEND(K->dx, K->hdx, W->slipping));
+    h->fy = VBLEND(VSUB(tfy, k3cs), tfy, W->slipping);
+    h->mz = VBLEND(VSUB(tmz, VADD(ca, VMUL(cb, h->xs))), tmz, W->slipping);
+    h->adh = VADD(W->adh, VBLEND(K->dx, hdx, W->slipping));
 }
 
 /* Cell i's walk where a vector's lanes adhere (the candidate and the adhesion path's sums),
