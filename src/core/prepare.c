@@ -148,6 +148,8 @@ size_t wrc__check_prepare(const wrc_config *cfg, const wrc_contact *c, size_t fi
 size_t wrc__first_refused_by(const wrc_config *cfg, const wrc_contact *c, size_t first,
                              size_t n)
 {
+    if (first >= n) /* (a backend that validates: wrc_solve has nothing to test) */
+        return n;
     return wrc__prepare_in_lanes(cfg) ? wrc__check_prepare(cfg, c, first, n, 0, NULL, NULL)
                                       : wrc__first_refused(c, first, n, NULL, 0);
 }

@@ -537,8 +537,8 @@ static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_
 size_t wrc__check_prepare_avx2(const wrc_config *cfg, const wrc_contact *c, size_t first,
                                size_t n, size_t kept, wrc_prepared *p, wrc_kalker_cache *cache)
 {
-    const double inverse_sum = 1.0 / cfg->pressure_sum;
     size_t k = first;
+    const double inverse_sum = n - k >= 4 ? 1.0 / cfg->pressure_sum : 0.0; /* (the lanes') */
     while (n - k >= 4) {
         const size_t groups = (n - k) / 4 < BLOCK_GROUPS ? (n - k) / 4 : BLOCK_GROUPS;
         const size_t refused = block(cfg, c, k, groups, kept, p, cache, inverse_sum);

@@ -330,7 +330,7 @@ static inline double inverse_radius(double r)
  * same bits), and whether they lie in the domain. A and B are always set (NaN where a
  * radius is outside its range): the preparation reads them for every validated contact,
  * the few this fast test refuses and the detailed checks accept included. */
-static int curvatures_in_domain(const wrc_geometry *g, double *A, double *B)
+static inline int curvatures_in_domain(const wrc_geometry *g, double *A, double *B)
 {
     if (g->kind == WRC_GEOMETRY_CURVATURES) {
         *A = g->curvature_a;
