@@ -57,6 +57,12 @@ LANES v4 dvd(v4 a, v4 b) { return _mm256_div_pd(a, b); }
 LANES v4 both(v4 a, v4 b) { return _mm256_and_pd(a, b); }
 LANES v4 pick(v4 mask, v4 yes, v4 no) { return _mm256_blendv_pd(no, yes, mask); }
 LANES v4 vabs(v4 v) { return _mm256_andnot_pd(set1(-0.0), v); }
+/* x >= lo ? (x <= hi ? x : hi) : lo, a NaN x giving lo: the scalar clamps' ternaries (for
+ * lo <= hi), as one maximum and one minimum rather than two comparisons and blends */
+LANES v4 clamp(v4 x, double lo, double hi)
+{
+    return _mm256_min_pd(_mm256_max_pd(x, set1(lo)), set1(hi)); /* max(NaN, lo) is lo */
+}
 LANES v4 ge(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GE_OQ); }
 LANES v4 le(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_LE_OQ); }
 LANES v4 gt(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GT_OQ); }
@@ -121,25 +127,30 @@ LANES v4 material_ok(const lanes *l)
     return both(ok, le(vabs(l->phi), WRC_SPIN_MAX));
 }
 
-/* validate.c's inverse_radius: 1/R, 0 for an infinite R, NaN outside the range. */
-LANES v4 inverse_radius(v4 r)
+/* validate.c's inverse_radius: 1/R (0 for an infinite R: 1/R is +-0 there, and B = (1/R_r
+ * - 1/R_w) / 2 takes the same bits of either zero where it is in its range), and in *ok
+ * whether R is in its range or infinite (validate.c's NaN, which fails B's range test). */
+LANES v4 inverse_radius(v4 r, v4 *ok)
 {
     const v4 m = vabs(r);
-    v4 q = pick(in(m, WRC_RADIUS_MIN, WRC_RADIUS_MAX), dvd(set1(1.0), r), set1(NAN));
-    return pick(_mm256_cmp_pd(m, set1(INFINITY), _CMP_EQ_OQ), _mm256_setzero_pd(), q);
+    *ok = _mm256_or_pd(in(m, WRC_RADIUS_MIN, WRC_RADIUS_MAX),
+                       _mm256_cmp_pd(m, set1(INFINITY), _CMP_EQ_OQ));
+    return dvd(set1(1.0), r);
 }
 
 /* curvatures_in_domain's test for radii, before the curvatures' own range; r: the rolling,
  * wheel and rail radii. */
 LANES v4 radii_curvatures(const v4 r[3], lanes *l)
 {
-    const v4 kw = inverse_radius(r[1]), krail = inverse_radius(r[2]);
+    v4 wheel_ok, rail_ok;
+    const v4 kw = inverse_radius(r[1], &wheel_ok), krail = inverse_radius(r[2], &rail_ok);
     l->A = mul(set1(0.5), dvd(set1(1.0), r[0]));
     l->B = mul(set1(0.5), sub(krail, kw));
-    const v4 akr = vabs(krail), akw = vabs(kw);
-    const v4 larger = pick(_mm256_cmp_pd(akr, akw, _CMP_GT_OQ), akr, akw);
+    /* akr > akw ? akr : akw, as max_pd is */
+    const v4 larger = _mm256_max_pd(vabs(krail), vabs(kw));
     /* (a NaN B, which the scalar test refuses by isnan, fails the caller's range test) */
-    const v4 ok = both(in(r[0], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(r[2], 0.0));
+    const v4 ok = both(both(in(r[0], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(r[2], 0.0)),
+                       both(wheel_ok, rail_ok));
     const v4 cancels = _mm256_cmp_pd(mul(set1(2.0), l->B),
                                      mul(set1(WRC_RADII_CANCELLATION), larger), _CMP_LT_OQ);
     return _mm256_andnot_pd(cancels, ok);
@@ -234,11 +245,9 @@ void wrc__cbrt_lanes_avx2(const double x[4], const double inv_x[4], double out[4
 LANES void table_mn(v4 s, v4 *m, v4 *n)
 {
     const v4 u = mul(sub(s, set1(wrc__hertz_table_start)), set1(wrc__hertz_table_inverse_step));
-    const double last = (double)(wrc__hertz_table_count - 2);
-    const v4 clamped = pick(ge(u, last), set1(last), pick(ge(u, 0.0), u, _mm256_setzero_pd()));
-    const v4 i = trunc4(clamped);
-    v4 w = sub(u, i);
-    w = pick(_mm256_cmp_pd(w, w, _CMP_UNORD_Q), _mm256_setzero_pd(), w);
+    const v4 i = trunc4(clamp(u, 0.0, (double)(wrc__hertz_table_count - 2)));
+    /* (the scalar path's NaN w is 0: only in lanes that are not prepared, whose w is unused) */
+    const v4 w = sub(u, i);
     int at[4];
     lane_indices(mul(i, set1(3.0)), at); /* rows of 3: m, n, r */
     const double *t = &wrc__hertz_table[0][0];
@@ -368,9 +377,8 @@ LANES void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_l
     }
     /* wrc__kalker_locate_g: the row and weight */
     const v4 u = sub(mul(e->kalker_g, set1(10.0)), set1(1.0));
-    const v4 row = trunc4(pick(ge(u, 8.0), set1(8.0), pick(ge(u, 0.0), u, _mm256_setzero_pd())));
-    const v4 wk = sub(u, row);
-    const v4 w = pick(ge(wk, 0.0), pick(le(wk, 1.0), wk, set1(1.0)), _mm256_setzero_pd());
+    const v4 row = trunc4(clamp(u, 0.0, 8.0));
+    const v4 w = clamp(sub(u, row), 0.0, 1.0);
     const v4 at = add(add(offset, _mm256_and_pd(branch, set1(30.0))), mul(row, set1(3.0)));
     int i[4];
     lane_indices(at, i);
