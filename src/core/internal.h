@@ -193,6 +193,7 @@ typedef struct wrc_checked {
     double abscissa;                   /* the Hertz table's, sin(theta / 2) */
     /* the preparation's values between its passes (prepare.c), for every kind */
     double kalker_g, inverse, root_ab; /* Kalker's g, 1 / (a b h) (G = E / h), sqrt(a b) */
+    int kalker_branch;                 /* Kalker's branch a > b (for Hertz's, from m and n) */
 } wrc_checked;
 
 /* Hertz part + reference FASTSIM of one validated contact. */

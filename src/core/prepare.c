@@ -55,6 +55,7 @@ static void ellipses(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g
             p[k].a = a;
             p[k].b = b;
             g[k].kalker_g = wrc__kalker_g(a, b);
+            g[k].kalker_branch = a > b;
             g[k].inverse = 1.0 / (a * b * h);
             g[k].root_ab = sqrt(a * b);
             continue;
@@ -70,6 +71,9 @@ static void ellipses(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g
         const double inverse_c0 = c0 * c0 * g[k].inverse_c0_cubed;
         /* the major axis lies along the direction of the smaller relative curvature */
         int major_along_x = g[k].A <= g[k].B;
+        /* a > b, from m and n (c0 > 0), so that Kalker's lookup need not wait on the cube
+         * root (it differs from the rounded a > b only where m c0 and n c0 round equal) */
+        g[k].kalker_branch = major_along_x ? m > nn : nn > m;
         p[k].a = (major_along_x ? m : nn) * c0;
         p[k].b = (major_along_x ? nn : m) * c0;
         g[k].inverse = inverse_mnh * inverse_c0 * inverse_c0;
@@ -83,15 +87,15 @@ static void flexibilities(const wrc_config *cfg, const wrc_contact *c, const wrc
 {
     const double inverse_sum = 1.0 / cfg->pressure_sum;
     for (size_t k = 0; k < n; k++) {
-        const double a = p[k].a, b = p[k].b;
+        const double b = p[k].b;
         wrc_creep_coefficients kc;
         if (cache) {
             if (!cache->valid || cache->poisson != c[k].poisson)
                 wrc__kalker_cache_use(cache, c[k].poisson);
-            wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], a > b, g[k].kalker_g,
+            wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], g[k].kalker_branch, g[k].kalker_g,
                                   &kc);
         } else {
-            wrc__kalker_lookup_g(a > b, g[k].kalker_g, c[k].poisson, &kc);
+            wrc__kalker_lookup_g(g[k].kalker_branch, g[k].kalker_g, c[k].poisson, &kc);
         }
         /* one division (ellipses) for 1/(a b) and G/a */
         const double inv_ab = g[k].inverse * shear_divisor(&c[k]), inv_a = b * inv_ab;

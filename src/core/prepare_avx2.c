@@ -275,6 +275,7 @@ static void exact_mn(v4 cos_theta, int want, v4 *m, v4 *n)
  * flexibilities divide by (prepare.c's ellipses()). */
 typedef struct ellipse_lanes {
     v4 a, b, kalker_g, inverse, root_ab; /* root_ab: sqrt(a b) */
+    v4 branch;                           /* Kalker's branch: prepare.c's kalker_branch */
 } ellipse_lanes;
 typedef struct group_state {
     lanes l;      /* the contacts' members (the material's, for the last pass) */
@@ -309,6 +310,8 @@ LANES void hertz_ellipses(group_state *s)
     const v4 mn = mul(m, n);
     const v4 inverse_mnh = dvd(set1(1.0), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
     s->e.kalker_g = dvd(n, m);
+    s->e.branch = pick(s->major_along_x, _mm256_cmp_pd(m, n, _CMP_GT_OQ),
+                       _mm256_cmp_pd(n, m, _CMP_GT_OQ));
     const v4 inverse_c0 = mul(mul(c0, c0), s->inverse_c0_cubed);
     s->e.a = mul(pick(s->major_along_x, m, n), c0);
     s->e.b = mul(pick(s->major_along_x, n, m), c0);
@@ -322,6 +325,7 @@ LANES void semi_axes_ellipses(const lanes *l, group_state *s)
     s->e.a = a;
     s->e.b = b;
     s->e.kalker_g = dvd(pick(a_le_b, a, b), pick(a_le_b, b, a)); /* wrc__kalker_g */
+    s->e.branch = _mm256_cmp_pd(a, b, _CMP_GT_OQ);
     const v4 ab = mul(a, b);
     s->e.inverse = dvd(set1(1.0), mul(ab, s->h));
     s->e.root_ab = _mm256_sqrt_pd(ab);
@@ -357,18 +361,18 @@ LANES int kalker_slots(const wrc_kalker_cache *cache, v4 nu, int want, v4 *offse
 LANES void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_lanes *e,
                          int want, v4 c[3])
 {
-    const v4 branch = _mm256_cmp_pd(e->a, e->b, _CMP_GT_OQ);
+    const v4 branch = e->branch;
     v4 offset;
     if (kalker_slots(cache, l->poisson, want, &offset)) {
-        double nu[4], a[4], b[4], g[4], out[3][4] = {{0}};
-        _mm256_storeu_pd(nu, l->poisson), _mm256_storeu_pd(a, e->a);
-        _mm256_storeu_pd(b, e->b), _mm256_storeu_pd(g, e->kalker_g);
+        double nu[4], br[4], g[4], out[3][4] = {{0}};
+        _mm256_storeu_pd(nu, l->poisson), _mm256_storeu_pd(br, _mm256_and_pd(branch, set1(1.0)));
+        _mm256_storeu_pd(g, e->kalker_g);
         for (int j = 0; j < 4; j++) {
             if (!(want >> j & 1))
                 continue;
             wrc_creep_coefficients kc;
             wrc__kalker_cache_use(cache, nu[j]);
-            wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], a[j] > b[j], g[j], &kc);
+            wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], br[j] != 0.0, g[j], &kc);
             out[0][j] = kc.c11, out[1][j] = kc.c22, out[2][j] = kc.c23;
         }
         for (int k = 0; k < 3; k++)
