@@ -277,8 +277,14 @@ typedef struct ellipse_lanes {
     v4 a, b, kalker_g, inverse, root_ab; /* root_ab: sqrt(a b) */
     v4 branch;                           /* Kalker's branch: prepare.c's kalker_branch */
 } ellipse_lanes;
+/* The members the last pass reads, as prepare.c's flexibilities() forms them first. */
+typedef struct material_lanes {
+    v4 poisson, xi, eta, phi;
+    v4 modulus;      /* the given shear modulus, or E: G = modulus / h */
+    v4 friction_load; /* f N */
+} material_lanes;
 typedef struct group_state {
-    lanes l;      /* the contacts' members (the material's, for the last pass) */
+    material_lanes mat;
     int kind;     /* the group's geometry kind; -1: done by the scalar path */
     int prepared; /* the lanes to prepare */
     v4 h;         /* G = (E or the given shear) / h */
@@ -287,9 +293,14 @@ typedef struct group_state {
     ellipse_lanes e;
 } group_state;
 
-LANES v4 shear_divisor(const lanes *l)
+/* shear_divisor() of prepare.c, G's numerator and f N, for the last pass. */
+LANES void material_of(const lanes *l, group_state *s)
 {
-    return pick(gt(l->shear, 0.0), set1(1.0), mul(set1(2.0), add(set1(1.0), l->poisson)));
+    const v4 shear_given = gt(l->shear, 0.0);
+    s->h = pick(shear_given, set1(1.0), mul(set1(2.0), add(set1(1.0), l->poisson)));
+    s->mat.modulus = pick(shear_given, l->shear, l->young);
+    s->mat.friction_load = mul(l->friction, l->load);
+    s->mat.poisson = l->poisson, s->mat.xi = l->xi, s->mat.eta = l->eta, s->mat.phi = l->phi;
 }
 
 /* Hertz's m and n (the table's or the exact ones) and c0, from the first pass's inputs:
@@ -349,7 +360,7 @@ LANES int kalker_slots(const wrc_kalker_cache *cache, v4 nu, int want, v4 *offse
     for (int s = 0; s < used; s++) {
         const v4 hit = _mm256_cmp_pd(nu, set1(cache->slot_poisson[s]), _CMP_EQ_OQ);
         found = _mm256_or_pd(found, hit);
-        at = pick(hit, set1(60.0 * s), at); /* rows[slot][2][10][3] */
+        at = _mm256_or_pd(at, both(hit, set1(60.0 * s))); /* rows[slot][2][10][3]; one hit */
     }
     *offset = at;
     return want & ~_mm256_movemask_pd(found);
@@ -358,14 +369,14 @@ LANES int kalker_slots(const wrc_kalker_cache *cache, v4 nu, int want, v4 *offse
 /* Kalker's coefficients of the lanes in `want` (prepare.c's flexibilities() lookup): the
  * rows from the cache by loads, or lane by lane through wrc__kalker_cache_use where a nu
  * is new to it, in contact order as the scalar loop goes. */
-LANES void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_lanes *e,
+LANES void kalker_lanes(wrc_kalker_cache *cache, v4 poisson, const ellipse_lanes *e,
                          int want, v4 c[3])
 {
     const v4 branch = e->branch;
     v4 offset;
-    if (kalker_slots(cache, l->poisson, want, &offset)) {
+    if (kalker_slots(cache, poisson, want, &offset)) {
         double nu[4], br[4], g[4], out[3][4] = {{0}};
-        _mm256_storeu_pd(nu, l->poisson), _mm256_storeu_pd(br, _mm256_and_pd(branch, set1(1.0)));
+        _mm256_storeu_pd(nu, poisson), _mm256_storeu_pd(br, _mm256_and_pd(branch, set1(1.0)));
         _mm256_storeu_pd(g, e->kalker_g);
         for (int j = 0; j < 4; j++) {
             if (!(want >> j & 1))
@@ -400,15 +411,15 @@ LANES void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_l
 
 /* The flexibilities folded into the slips (flexibilities() of prepare.c): the prepared
  * contact's 9 members, a vector each. */
-LANES void flexibilities(const lanes *l, const group_state *s, const v4 c[3],
-                          double inverse_sum, v4 out[9])
+LANES void flexibilities(const group_state *s, const v4 c[3], double inverse_sum, v4 out[9])
 {
     const ellipse_lanes *e = &s->e;
+    const material_lanes *l = &s->mat;
     const v4 inv_ab = mul(e->inverse, s->h), inv_a = mul(e->b, inv_ab);
-    const v4 G_over_a = mul(mul(pick(gt(l->shear, 0.0), l->shear, l->young), e->b), e->inverse);
+    const v4 G_over_a = mul(mul(l->modulus, e->b), e->inverse);
     out[0] = e->a;
     out[1] = e->b;
-    out[2] = mul(mul(mul(l->friction, l->load), inv_ab), set1(inverse_sum));
+    out[2] = mul(mul(l->friction_load, inv_ab), set1(inverse_sum));
     out[3] = mul(mul(mul(l->xi, set1(3.0 / 8.0)), c[0]), G_over_a);
     out[4] = mul(mul(mul(l->eta, set1(3.0 / 8.0)), c[1]), G_over_a);
     out[5] = mul(mul(mul(mul(mul(l->phi, set1(4.0 / M_PI)), c[2]), G_over_a), e->root_ab), inv_a);
@@ -486,10 +497,7 @@ LANES int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
     const int ok = _mm256_movemask_pd(ok_lanes);
     s->prepared = ok & ((1 << prepared) - 1);
     if (s->prepared) {
-        s->l.load = l->load, s->l.young = l->young, s->l.poisson = l->poisson;
-        s->l.shear = l->shear, s->l.friction = l->friction, s->l.xi = l->xi;
-        s->l.eta = l->eta, s->l.phi = l->phi;
-        s->h = shear_divisor(l);
+        material_of(l, s);
         if (semi) {
             semi_axes_ellipses(l, s);
         } else {
@@ -510,8 +518,8 @@ LANES void last_pass(wrc_prepared *p, wrc_kalker_cache *cache, const group_state
                       double inverse_sum)
 {
     v4 kc[3], f[9];
-    kalker_lanes(cache, &s->l, &s->e, s->prepared, kc);
-    flexibilities(&s->l, s, kc, inverse_sum, f);
+    kalker_lanes(cache, s->mat.poisson, &s->e, s->prepared, kc);
+    flexibilities(s, kc, inverse_sum, f);
     store_prepared(f, s->prepared, p);
 }
 
