@@ -291,6 +291,11 @@ typedef struct group_state {
     v4 c0_cubed, inverse_c0_cubed, at, major_along_x; /* at: the table's abscissa, or cos */
     v4 m, n, c0;                                      /* Hertz's coefficients and scale */
     ellipse_lanes e;
+    /* Kalker's rows located before the last pass, so that its loads need not wait on the
+     * index's chain (g, the row, the slot, the conversion, the store): */
+    int kalker_at[4]; /* each lane's first double in cache->rows */
+    int kalker_new;   /* the lanes of `prepared` whose nu the cache did not hold */
+    v4 kalker_w;      /* the interpolation weight */
 } group_state;
 
 /* shear_divisor() of prepare.c, G's numerator and f N, for the last pass. */
@@ -366,47 +371,54 @@ LANES int kalker_slots(const wrc_kalker_cache *cache, v4 nu, int want, v4 *offse
     return want & ~_mm256_movemask_pd(found);
 }
 
-/* Kalker's coefficients of the lanes in `want` (prepare.c's flexibilities() lookup): the
- * rows from the cache by loads, or lane by lane through wrc__kalker_cache_use where a nu
- * is new to it, in contact order as the scalar loop goes. */
-LANES void kalker_lanes(wrc_kalker_cache *cache, v4 poisson, const ellipse_lanes *e,
-                         int want, v4 c[3])
+/* wrc__kalker_locate_g in each lane, and the row's place in the cache (from the slots it
+ * holds now): s->kalker_at, kalker_w and kalker_new. */
+LANES void kalker_locate(const wrc_kalker_cache *cache, group_state *s)
 {
-    const v4 branch = e->branch;
+    const ellipse_lanes *e = &s->e;
     v4 offset;
-    if (kalker_slots(cache, poisson, want, &offset)) {
-        double nu[4], br[4], g[4], out[3][4] = {{0}};
-        _mm256_storeu_pd(nu, poisson), _mm256_storeu_pd(br, _mm256_and_pd(branch, set1(1.0)));
-        _mm256_storeu_pd(g, e->kalker_g);
-        for (int j = 0; j < 4; j++) {
-            if (!(want >> j & 1))
-                continue;
-            wrc_creep_coefficients kc;
-            wrc__kalker_cache_use(cache, nu[j]);
-            wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], br[j] != 0.0, g[j], &kc);
-            out[0][j] = kc.c11, out[1][j] = kc.c22, out[2][j] = kc.c23;
-        }
-        for (int k = 0; k < 3; k++)
-            c[k] = _mm256_loadu_pd(out[k]);
-        return;
-    }
-    /* wrc__kalker_locate_g: the row and weight */
+    s->kalker_new = kalker_slots(cache, s->mat.poisson, s->prepared, &offset);
     const v4 u = sub(mul(e->kalker_g, set1(10.0)), set1(1.0));
     const v4 row = trunc4(clamp(u, 0.0, 8.0));
-    const v4 w = clamp(sub(u, row), 0.0, 1.0);
-    const v4 at = add(add(offset, _mm256_and_pd(branch, set1(30.0))), mul(row, set1(3.0)));
-    int i[4];
-    lane_indices(at, i);
+    s->kalker_w = clamp(sub(u, row), 0.0, 1.0);
+    const v4 at = add(add(offset, _mm256_and_pd(e->branch, set1(30.0))), mul(row, set1(3.0)));
+    lane_indices(at, s->kalker_at);
+}
+
+/* The lanes' coefficients through wrc__kalker_cache_use, lane by lane in contact order as
+ * the scalar loop goes, where a nu is new to the cache (which it then changes). */
+static void kalker_new_nu(wrc_kalker_cache *cache, const group_state *s, v4 c[3])
+{
+    double nu[4], br[4], g[4], out[3][4] = {{0}};
+    _mm256_storeu_pd(nu, s->mat.poisson);
+    _mm256_storeu_pd(br, _mm256_and_pd(s->e.branch, set1(1.0)));
+    _mm256_storeu_pd(g, s->e.kalker_g);
+    for (int j = 0; j < 4; j++) {
+        if (!(s->prepared >> j & 1))
+            continue;
+        wrc_creep_coefficients kc;
+        wrc__kalker_cache_use(cache, nu[j]);
+        wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], br[j] != 0.0, g[j], &kc);
+        out[0][j] = kc.c11, out[1][j] = kc.c22, out[2][j] = kc.c23;
+    }
+    for (int k = 0; k < 3; k++)
+        c[k] = _mm256_loadu_pd(out[k]);
+}
+
+/* Kalker's coefficients of the prepared lanes (prepare.c's flexibilities() lookup) at the
+ * rows kalker_locate() found: by loads. */
+LANES void kalker_lanes(const wrc_kalker_cache *cache, const group_state *s, v4 c[3])
+{
     const double *rows = &cache->rows[0][0][0][0];
     v4 lo[3], hi[3]; /* c11, c22, c23 of row k and of k + 1: 6 doubles from rows + i */
-    load_pairs(rows, i, &lo[0], &lo[1]);
-    load_pairs(rows + 2, i, &lo[2], &hi[0]);
-    load_pairs(rows + 4, i, &hi[1], &hi[2]);
+    load_pairs(rows, s->kalker_at, &lo[0], &lo[1]);
+    load_pairs(rows + 2, s->kalker_at, &lo[2], &hi[0]);
+    load_pairs(rows + 4, s->kalker_at, &hi[1], &hi[2]);
     /* wrc__kalker_lerp, whose w == 0 ? lo : lo + w (hi - lo) is lo + w (hi - lo) bit for
      * bit: the table's entries are positive and finite, so at w = 0 that is lo + 0 */
     UNROLLED
     for (int k = 0; k < 3; k++)
-        c[k] = add(lo[k], mul(w, sub(hi[k], lo[k])));
+        c[k] = add(lo[k], mul(s->kalker_w, sub(hi[k], lo[k])));
 }
 
 /* The flexibilities folded into the slips (flexibilities() of prepare.c): the prepared
@@ -514,11 +526,18 @@ LANES int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
 }
 
 /* The last pass: Kalker's coefficients, the flexibilities, the prepared contacts. */
-LANES void last_pass(wrc_prepared *p, wrc_kalker_cache *cache, const group_state *s,
-                      double inverse_sum)
+LANES void last_pass(wrc_prepared *p, wrc_kalker_cache *cache, group_state *s,
+                      double inverse_sum, int *cache_changed)
 {
     v4 kc[3], f[9];
-    kalker_lanes(cache, s->mat.poisson, &s->e, s->prepared, kc);
+    if (*cache_changed) /* by an earlier group's new nu: its slots again */
+        kalker_locate(cache, s);
+    if (s->kalker_new) {
+        kalker_new_nu(cache, s, kc);
+        *cache_changed = 1;
+    } else {
+        kalker_lanes(cache, s, kc);
+    }
     flexibilities(s, kc, inverse_sum, f);
     store_prepared(f, s->prepared, p);
 }
@@ -545,12 +564,16 @@ static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_
     for (size_t i = 0; i < g; i++)
         if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
             hertz_coefficients(cfg, &s[i]);
-    for (size_t i = 0; i < g; i++)
+    for (size_t i = 0; i < g; i++) {
         if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
             hertz_ellipses(&s[i]);
+        if (s[i].prepared)
+            kalker_locate(cache, &s[i]);
+    }
+    int cache_changed = 0;
     for (size_t i = 0; i < g; i++)
         if (s[i].prepared)
-            last_pass(p + k + 4 * i, cache, &s[i], inverse_sum);
+            last_pass(p + k + 4 * i, cache, &s[i], inverse_sum, &cache_changed);
     return refused_at;
 }
 
