@@ -241,15 +241,19 @@ void wrc__cbrt_lanes_avx2(const double x[4], const double inv_x[4], double out[4
     _mm256_storeu_pd(out, cbrt4(_mm256_loadu_pd(x), _mm256_loadu_pd(inv_x), 1));
 }
 
-/* hertz_table.h's m and n at the abscissa s. */
-LANES void table_mn(v4 s, v4 *m, v4 *n)
+/* hertz_table.h's row and weight at the abscissa s: at[j], the lane's first double. */
+LANES void table_locate(v4 s, int at[4], v4 *w)
 {
     const v4 u = mul(sub(s, set1(wrc__hertz_table_start)), set1(wrc__hertz_table_inverse_step));
     const v4 i = trunc4(clamp(u, 0.0, (double)(wrc__hertz_table_count - 2)));
     /* (the scalar path's NaN w is 0: only in lanes that are not prepared, whose w is unused) */
-    const v4 w = sub(u, i);
-    int at[4];
+    *w = sub(u, i);
     lane_indices(mul(i, set1(3.0)), at); /* rows of 3: m, n, r */
+}
+
+/* hertz_table.h's m and n at the row and weight table_locate() found. */
+LANES void table_mn(const int at[4], v4 w, v4 *m, v4 *n)
+{
     const double *t = &wrc__hertz_table[0][0];
     v4 m0, n0, m1, n1;
     load_pairs(t, at, &m0, &n0);
@@ -294,6 +298,8 @@ typedef struct group_state {
     /* Kalker's rows located before the last pass, so that its loads need not wait on the
      * index's chain (g, the row, the slot, the conversion, the store): */
     int kalker_at[4]; /* each lane's first double in cache->rows */
+    int table_at[4];  /* the same for the Hertz table's row, and its weight: */
+    v4 table_w;
     int kalker_new;   /* the lanes of `prepared` whose nu the cache did not hold */
     v4 kalker_w;      /* the interpolation weight */
 } group_state;
@@ -315,7 +321,7 @@ LANES void hertz_coefficients(const wrc_config *cfg, group_state *s)
     if (cfg->hertz_mode == WRC_HERTZ_EXACT)
         exact_mn(s->at, s->prepared, &s->m, &s->n);
     else
-        table_mn(s->at, &s->m, &s->n);
+        table_mn(s->table_at, s->table_w, &s->m, &s->n);
     s->c0 = cbrt4(s->c0_cubed, s->inverse_c0_cubed, 0);
 }
 
@@ -561,6 +567,10 @@ static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_
             refused_at = at + (size_t)__builtin_ctz((unsigned)refused);
         g++;
     }
+    if (cfg->hertz_mode != WRC_HERTZ_EXACT) /* located before their loads, as Kalker's rows */
+        for (size_t i = 0; i < g; i++)
+            if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
+                table_locate(s[i].at, s[i].table_at, &s[i].table_w);
     for (size_t i = 0; i < g; i++)
         if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
             hertz_coefficients(cfg, &s[i]);
