@@ -314,15 +314,13 @@ LANES void material_of(const lanes *l, group_state *s)
     s->mat.poisson = l->poisson, s->mat.xi = l->xi, s->mat.eta = l->eta, s->mat.phi = l->phi;
 }
 
-/* Hertz's m and n (the table's or the exact ones) and c0, from the first pass's inputs:
- * two independent chains. */
+/* Hertz's m and n (the table's or the exact ones), from the first pass's inputs. */
 LANES void hertz_coefficients(const wrc_config *cfg, group_state *s)
 {
     if (cfg->hertz_mode == WRC_HERTZ_EXACT)
         exact_mn(s->at, s->prepared, &s->m, &s->n);
     else
         table_mn(s->table_at, s->table_w, &s->m, &s->n);
-    s->c0 = cbrt4(s->c0_cubed, s->inverse_c0_cubed, 0);
 }
 
 /* Hertz's ellipse and what the flexibilities divide by, from m, n and c0. */
@@ -571,6 +569,9 @@ static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_
         for (size_t i = 0; i < g; i++)
             if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
                 table_locate(s[i].at, s[i].table_at, &s[i].table_w);
+    for (size_t i = 0; i < g; i++) /* the cube roots in a loop of their own (-0.4 ns) */
+        if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
+            s[i].c0 = cbrt4(s[i].c0_cubed, s[i].inverse_c0_cubed, 0);
     for (size_t i = 0; i < g; i++)
         if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
             hertz_coefficients(cfg, &s[i]);
