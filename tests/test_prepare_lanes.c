@@ -171,6 +171,43 @@ static void lanes_refuse_the_same_first_contact(void **state)
     }
 }
 
+/* A block whose groups change the Kalker cache under the later ones: the cache full (8
+ * values of nu), the first group brings a 9th, which takes the slot of the 1st; the next
+ * group's nu is that 1st, whose slot the lanes found before the first group ran, and so on
+ * down the block. Each group must read the rows its nu has when it runs, as the scalar
+ * path does contact by contact: the same bits. */
+static void lanes_follow_the_kalker_cache_through_a_block(void **state)
+{
+    (void)state;
+    test_rng r = {test_seed("lanes_follow_the_kalker_cache_through_a_block", 18)};
+    enum { N = 64, FULL = 8 }; /* one block of 16 groups; WRC_KALKER_SLOTS values */
+    assert_int_equal(WRC_KALKER_SLOTS, FULL);
+    static wrc_contact c[N];
+    static wrc_prepared got[N], want[N];
+    static wrc_checked g[N];
+    for (int mode = 0; mode < 2; mode++) {
+        wrc_config cfg;
+        if (!lanes_config(mode ? WRC_HERTZ_EXACT : WRC_HERTZ_TABLE, &cfg))
+            skip();
+        for (int kind = 0; kind < 3; kind++) {
+            valid_batch(&r, kind, 1, N, c);
+            /* group 0: the 9th nu; group i > 0: the nu of slot i - 1, which group i - 1 evicted */
+            for (size_t k = 0; k < N; k++)
+                c[k].poisson = poissons[k < 4 ? FULL : (k / 4 - 1) % FULL];
+            wrc_kalker_cache lanes_cache = {0}, scalar_cache = {0};
+            for (int s = 0; s < FULL; s++) {
+                wrc__kalker_cache_use(&lanes_cache, poissons[s]);
+                wrc__kalker_cache_use(&scalar_cache, poissons[s]);
+            }
+            wrc__prepare_validated(&cfg, c, N, g, got, &lanes_cache);
+            for (size_t k = 0; k < N; k++)
+                wrc__prepare(&cfg, &c[k], &want[k], &scalar_cache);
+            for (size_t k = 0; k < N; k++)
+                assert_same_bits(&got[k], &want[k], k);
+        }
+    }
+}
+
 /* The lanes' cube root against cube_root.h's on every exponent of the doubles (both signs,
  * zero, subnormals, infinities, NaN: libm's there) with random mantissas, bit for bit. */
 static void lanes_cube_root_is_the_scalar_one(void **state)
@@ -212,6 +249,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(lanes_keep_the_scalar_bits),
         cmocka_unit_test(lanes_refuse_the_same_first_contact),
+        cmocka_unit_test(lanes_follow_the_kalker_cache_through_a_block),
         cmocka_unit_test(lanes_cube_root_is_the_scalar_one),
     };
     return test_run_group("prepare_lanes", tests);
