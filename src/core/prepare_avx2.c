@@ -547,7 +547,11 @@ LANES void last_pass(wrc_prepared *p, wrc_kalker_cache *cache, group_state *s,
 }
 
 /* Groups are taken in blocks, each pass over the whole block, as the scalar path takes its
- * contacts: shorter bodies, whose chains of divisions neighbouring groups can overlap. */
+ * contacts: shorter bodies, whose chains neighbouring groups can overlap. The passes: the
+ * fast test with c0^3, its inverse and the table's abscissa; the table's rows located; the
+ * cube roots; the table's m and n; the ellipses, with Kalker's rows located; Kalker's
+ * coefficients, the flexibilities and the stores. A row is located (its lanes' indices
+ * stored) a pass before it is loaded, so that the loads do not wait on the index's chain. */
 enum { BLOCK_GROUPS = 16 };
 
 /* Contacts [k, k + 4 groups) of c: returns the first refused, or SIZE_MAX. */
