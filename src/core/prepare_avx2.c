@@ -195,10 +195,8 @@ LANES v4 semi_axes_verdict(const wrc_contact *const cp[4], lanes *l)
     return both(ok, in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX));
 }
 
-/* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]
- * where `anywhere` (else x must lie inside: c0^3 of a contact the fast test accepts lies
- * in [WRC_HERTZ_SCALE_LO3, WRC_HERTZ_SCALE_HI3], far inside). */
-LANES v4 cbrt4(v4 x, v4 inv_x, int anywhere)
+/* cube_root.h's guess y of cbrt(x) (17 bits, rounded) for x inside [WRC_CBRT_LO, WRC_CBRT_HI]. */
+LANES v4 cbrt_guess4(v4 x)
 {
     const __m256i bits = _mm256_castpd_si256(x);
     const __m256i t = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(2046));
@@ -218,10 +216,23 @@ LANES v4 cbrt4(v4 x, v4 inv_x, int anywhere)
     __m256i y_bits = _mm256_castpd_si256(mul(mul(p, root), scale));
     y_bits = _mm256_and_si256(_mm256_add_epi64(y_bits, _mm256_set1_epi64x(1ll << 35)),
                               _mm256_set1_epi64x(~((1ll << 36) - 1))); /* 17 bits, rounded */
-    const v4 y = _mm256_castsi256_pd(y_bits);
+    return _mm256_castsi256_pd(y_bits);
+}
+
+/* cube_root.h's last step from the guess y. */
+LANES v4 cbrt_step4(v4 x, v4 inv_x, v4 y)
+{
     const v4 s = mul(sub(x, mul(mul(y, y), y)), inv_x);
-    const v4 series = add(set1(WRC_CBRT_S1), mul(s, add(set1(WRC_CBRT_S2), mul(s, set1(WRC_CBRT_S3)))));
-    v4 root3 = add(y, mul(mul(y, s), series));
+    return add(y, mul(mul(y, s), add(set1(WRC_CBRT_S1),
+                                     mul(s, add(set1(WRC_CBRT_S2), mul(s, set1(WRC_CBRT_S3)))))));
+}
+
+/* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]
+ * where `anywhere` (else x must lie inside: c0^3 of a contact the fast test accepts lies
+ * in [WRC_HERTZ_SCALE_LO3, WRC_HERTZ_SCALE_HI3], far inside). */
+LANES v4 cbrt4(v4 x, v4 inv_x, int anywhere)
+{
+    v4 root3 = cbrt_step4(x, inv_x, cbrt_guess4(x));
     const int inside =
         anywhere ? _mm256_movemask_pd(both(ge(x, WRC_CBRT_LO), le(x, WRC_CBRT_HI))) : 0xF;
     if (inside != 0xF) {
@@ -573,9 +584,14 @@ static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_
         for (size_t i = 0; i < g; i++)
             if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
                 table_locate(s[i].at, s[i].table_at, &s[i].table_w);
-    for (size_t i = 0; i < g; i++) /* the cube roots in a loop of their own (-0.4 ns) */
+    /* the cube roots in loops of their own, the guess and the last step apart (a chain
+     * each half as long, more groups in flight): cbrt4() with anywhere 0 */
+    for (size_t i = 0; i < g; i++)
         if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
-            s[i].c0 = cbrt4(s[i].c0_cubed, s[i].inverse_c0_cubed, 0);
+            s[i].c0 = cbrt_guess4(s[i].c0_cubed);
+    for (size_t i = 0; i < g; i++)
+        if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
+            s[i].c0 = cbrt_step4(s[i].c0_cubed, s[i].inverse_c0_cubed, s[i].c0);
     for (size_t i = 0; i < g; i++)
         if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
             hertz_coefficients(cfg, &s[i]);
