@@ -306,13 +306,13 @@ typedef struct group_state {
     v4 c0_cubed, inverse_c0_cubed, at, major_along_x; /* at: the table's abscissa, or cos */
     v4 m, n, c0;                                      /* Hertz's coefficients and scale */
     ellipse_lanes e;
-    /* Kalker's rows located before the last pass, so that its loads need not wait on the
-     * index's chain (g, the row, the slot, the conversion, the store): */
+    /* The Hertz table's and Kalker's rows, located a pass before their loads so that these
+     * need not wait on the index's chain (the row, the slot, the conversion, the store): */
+    int table_at[4];  /* each lane's first double in wrc__hertz_table */
+    v4 table_w;       /* the interpolation weight */
     int kalker_at[4]; /* each lane's first double in cache->rows */
-    int table_at[4];  /* the same for the Hertz table's row, and its weight: */
-    v4 table_w;
+    v4 kalker_w;
     int kalker_new;   /* the lanes of `prepared` whose nu the cache did not hold */
-    v4 kalker_w;      /* the interpolation weight */
 } group_state;
 
 /* shear_divisor() of prepare.c, G's numerator and f N, for the last pass. */
@@ -560,8 +560,8 @@ LANES void last_pass(wrc_prepared *p, wrc_kalker_cache *cache, group_state *s,
 /* Groups are taken in blocks, each pass over the whole block, as the scalar path takes its
  * contacts: shorter bodies, whose chains neighbouring groups can overlap. The passes: the
  * fast test with c0^3, its inverse and the table's abscissa; the table's rows located; the
- * cube roots; the table's m and n; the ellipses, with Kalker's rows located; Kalker's
- * coefficients, the flexibilities and the stores. A row is located (its lanes' indices
+ * cube roots' guesses; their last steps; the table's m and n; the ellipses, with Kalker's
+ * rows located; Kalker's coefficients, the flexibilities and the stores. A row is located (its lanes' indices
  * stored) a pass before it is loaded, so that the loads do not wait on the index's chain. */
 enum { BLOCK_GROUPS = 16 };
 
