@@ -57,6 +57,12 @@ LANES v4 dvd(v4 a, v4 b) { return _mm256_div_pd(a, b); }
 LANES v4 both(v4 a, v4 b) { return _mm256_and_pd(a, b); }
 LANES v4 pick(v4 mask, v4 yes, v4 no) { return _mm256_blendv_pd(no, yes, mask); }
 LANES v4 vabs(v4 v) { return _mm256_andnot_pd(set1(-0.0), v); }
+/* x >= lo ? (x <= hi ? x : hi) : lo, a NaN x giving lo: the scalar clamps' ternaries (for
+ * lo <= hi), as one maximum and one minimum rather than two comparisons and blends */
+LANES v4 clamp(v4 x, double lo, double hi)
+{
+    return _mm256_min_pd(_mm256_max_pd(x, set1(lo)), set1(hi)); /* max(NaN, lo) is lo */
+}
 LANES v4 ge(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GE_OQ); }
 LANES v4 le(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_LE_OQ); }
 LANES v4 gt(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GT_OQ); }
@@ -121,25 +127,30 @@ LANES v4 material_ok(const lanes *l)
     return both(ok, le(vabs(l->phi), WRC_SPIN_MAX));
 }
 
-/* validate.c's inverse_radius: 1/R, 0 for an infinite R, NaN outside the range. */
-LANES v4 inverse_radius(v4 r)
+/* validate.c's inverse_radius: 1/R (0 for an infinite R: 1/R is +-0 there, and B = (1/R_r
+ * - 1/R_w) / 2 takes the same bits of either zero where it is in its range), and in *ok
+ * whether R is in its range or infinite (validate.c's NaN, which fails B's range test). */
+LANES v4 inverse_radius(v4 r, v4 *ok)
 {
     const v4 m = vabs(r);
-    v4 q = pick(in(m, WRC_RADIUS_MIN, WRC_RADIUS_MAX), dvd(set1(1.0), r), set1(NAN));
-    return pick(_mm256_cmp_pd(m, set1(INFINITY), _CMP_EQ_OQ), _mm256_setzero_pd(), q);
+    *ok = _mm256_or_pd(in(m, WRC_RADIUS_MIN, WRC_RADIUS_MAX),
+                       _mm256_cmp_pd(m, set1(INFINITY), _CMP_EQ_OQ));
+    return dvd(set1(1.0), r);
 }
 
 /* curvatures_in_domain's test for radii, before the curvatures' own range; r: the rolling,
  * wheel and rail radii. */
 LANES v4 radii_curvatures(const v4 r[3], lanes *l)
 {
-    const v4 kw = inverse_radius(r[1]), krail = inverse_radius(r[2]);
+    v4 wheel_ok, rail_ok;
+    const v4 kw = inverse_radius(r[1], &wheel_ok), krail = inverse_radius(r[2], &rail_ok);
     l->A = mul(set1(0.5), dvd(set1(1.0), r[0]));
     l->B = mul(set1(0.5), sub(krail, kw));
-    const v4 akr = vabs(krail), akw = vabs(kw);
-    const v4 larger = pick(_mm256_cmp_pd(akr, akw, _CMP_GT_OQ), akr, akw);
+    /* akr > akw ? akr : akw, as max_pd is */
+    const v4 larger = _mm256_max_pd(vabs(krail), vabs(kw));
     /* (a NaN B, which the scalar test refuses by isnan, fails the caller's range test) */
-    const v4 ok = both(in(r[0], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(r[2], 0.0));
+    const v4 ok = both(both(in(r[0], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(r[2], 0.0)),
+                       both(wheel_ok, rail_ok));
     const v4 cancels = _mm256_cmp_pd(mul(set1(2.0), l->B),
                                      mul(set1(WRC_RADII_CANCELLATION), larger), _CMP_LT_OQ);
     return _mm256_andnot_pd(cancels, ok);
@@ -184,10 +195,8 @@ LANES v4 semi_axes_verdict(const wrc_contact *const cp[4], lanes *l)
     return both(ok, in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX));
 }
 
-/* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]
- * where `anywhere` (else x must lie inside: c0^3 of a contact the fast test accepts lies
- * in [WRC_HERTZ_SCALE_LO3, WRC_HERTZ_SCALE_HI3], far inside). */
-LANES v4 cbrt4(v4 x, v4 inv_x, int anywhere)
+/* cube_root.h's guess y of cbrt(x) (17 bits, rounded) for x inside [WRC_CBRT_LO, WRC_CBRT_HI]. */
+LANES v4 cbrt_guess4(v4 x)
 {
     const __m256i bits = _mm256_castpd_si256(x);
     const __m256i t = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(2046));
@@ -207,10 +216,23 @@ LANES v4 cbrt4(v4 x, v4 inv_x, int anywhere)
     __m256i y_bits = _mm256_castpd_si256(mul(mul(p, root), scale));
     y_bits = _mm256_and_si256(_mm256_add_epi64(y_bits, _mm256_set1_epi64x(1ll << 35)),
                               _mm256_set1_epi64x(~((1ll << 36) - 1))); /* 17 bits, rounded */
-    const v4 y = _mm256_castsi256_pd(y_bits);
+    return _mm256_castsi256_pd(y_bits);
+}
+
+/* cube_root.h's last step from the guess y. */
+LANES v4 cbrt_step4(v4 x, v4 inv_x, v4 y)
+{
     const v4 s = mul(sub(x, mul(mul(y, y), y)), inv_x);
-    const v4 series = add(set1(WRC_CBRT_S1), mul(s, add(set1(WRC_CBRT_S2), mul(s, set1(WRC_CBRT_S3)))));
-    v4 root3 = add(y, mul(mul(y, s), series));
+    return add(y, mul(mul(y, s), add(set1(WRC_CBRT_S1),
+                                     mul(s, add(set1(WRC_CBRT_S2), mul(s, set1(WRC_CBRT_S3)))))));
+}
+
+/* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]
+ * where `anywhere` (else x must lie inside: c0^3 of a contact the fast test accepts lies
+ * in [WRC_HERTZ_SCALE_LO3, WRC_HERTZ_SCALE_HI3], far inside). */
+LANES v4 cbrt4(v4 x, v4 inv_x, int anywhere)
+{
+    v4 root3 = cbrt_step4(x, inv_x, cbrt_guess4(x));
     const int inside =
         anywhere ? _mm256_movemask_pd(both(ge(x, WRC_CBRT_LO), le(x, WRC_CBRT_HI))) : 0xF;
     if (inside != 0xF) {
@@ -230,17 +252,19 @@ void wrc__cbrt_lanes_avx2(const double x[4], const double inv_x[4], double out[4
     _mm256_storeu_pd(out, cbrt4(_mm256_loadu_pd(x), _mm256_loadu_pd(inv_x), 1));
 }
 
-/* hertz_table.h's m and n at the abscissa s. */
-LANES void table_mn(v4 s, v4 *m, v4 *n)
+/* hertz_table.h's row and weight at the abscissa s: at[j], the lane's first double. */
+LANES void table_locate(v4 s, int at[4], v4 *w)
 {
     const v4 u = mul(sub(s, set1(wrc__hertz_table_start)), set1(wrc__hertz_table_inverse_step));
-    const double last = (double)(wrc__hertz_table_count - 2);
-    const v4 clamped = pick(ge(u, last), set1(last), pick(ge(u, 0.0), u, _mm256_setzero_pd()));
-    const v4 i = trunc4(clamped);
-    v4 w = sub(u, i);
-    w = pick(_mm256_cmp_pd(w, w, _CMP_UNORD_Q), _mm256_setzero_pd(), w);
-    int at[4];
+    const v4 i = trunc4(clamp(u, 0.0, (double)(wrc__hertz_table_count - 2)));
+    /* (the scalar path's NaN w is 0: only in lanes that are not prepared, whose w is unused) */
+    *w = sub(u, i);
     lane_indices(mul(i, set1(3.0)), at); /* rows of 3: m, n, r */
+}
+
+/* hertz_table.h's m and n at the row and weight table_locate() found. */
+LANES void table_mn(const int at[4], v4 w, v4 *m, v4 *n)
+{
     const double *t = &wrc__hertz_table[0][0];
     v4 m0, n0, m1, n1;
     load_pairs(t, at, &m0, &n0);
@@ -266,31 +290,48 @@ static void exact_mn(v4 cos_theta, int want, v4 *m, v4 *n)
  * flexibilities divide by (prepare.c's ellipses()). */
 typedef struct ellipse_lanes {
     v4 a, b, kalker_g, inverse, root_ab; /* root_ab: sqrt(a b) */
+    v4 branch;                           /* Kalker's branch: prepare.c's kalker_branch */
 } ellipse_lanes;
+/* The members the last pass reads, as prepare.c's flexibilities() forms them first. */
+typedef struct material_lanes {
+    v4 poisson, xi, eta, phi;
+    v4 modulus;      /* the given shear modulus, or E: G = modulus / h */
+    v4 friction_load; /* f N */
+} material_lanes;
 typedef struct group_state {
-    lanes l;      /* the contacts' members (the material's, for the last pass) */
+    material_lanes mat;
     int kind;     /* the group's geometry kind; -1: done by the scalar path */
     int prepared; /* the lanes to prepare */
     v4 h;         /* G = (E or the given shear) / h */
     v4 c0_cubed, inverse_c0_cubed, at, major_along_x; /* at: the table's abscissa, or cos */
     v4 m, n, c0;                                      /* Hertz's coefficients and scale */
     ellipse_lanes e;
+    /* The Hertz table's and Kalker's rows, located a pass before their loads so that these
+     * need not wait on the index's chain (the row, the slot, the conversion, the store): */
+    int table_at[4];  /* each lane's first double in wrc__hertz_table */
+    v4 table_w;       /* the interpolation weight */
+    int kalker_at[4]; /* each lane's first double in cache->rows */
+    v4 kalker_w;
+    int kalker_new;   /* the lanes of `prepared` whose nu the cache did not hold */
 } group_state;
 
-LANES v4 shear_divisor(const lanes *l)
+/* shear_divisor() of prepare.c, G's numerator and f N, for the last pass. */
+LANES void material_of(const lanes *l, group_state *s)
 {
-    return pick(gt(l->shear, 0.0), set1(1.0), mul(set1(2.0), add(set1(1.0), l->poisson)));
+    const v4 shear_given = gt(l->shear, 0.0);
+    s->h = pick(shear_given, set1(1.0), mul(set1(2.0), add(set1(1.0), l->poisson)));
+    s->mat.modulus = pick(shear_given, l->shear, l->young);
+    s->mat.friction_load = mul(l->friction, l->load);
+    s->mat.poisson = l->poisson, s->mat.xi = l->xi, s->mat.eta = l->eta, s->mat.phi = l->phi;
 }
 
-/* Hertz's m and n (the table's or the exact ones) and c0, from the first pass's inputs:
- * two independent chains. */
+/* Hertz's m and n (the table's or the exact ones), from the first pass's inputs. */
 LANES void hertz_coefficients(const wrc_config *cfg, group_state *s)
 {
     if (cfg->hertz_mode == WRC_HERTZ_EXACT)
         exact_mn(s->at, s->prepared, &s->m, &s->n);
     else
-        table_mn(s->at, &s->m, &s->n);
-    s->c0 = cbrt4(s->c0_cubed, s->inverse_c0_cubed, 0);
+        table_mn(s->table_at, s->table_w, &s->m, &s->n);
 }
 
 /* Hertz's ellipse and what the flexibilities divide by, from m, n and c0. */
@@ -300,6 +341,8 @@ LANES void hertz_ellipses(group_state *s)
     const v4 mn = mul(m, n);
     const v4 inverse_mnh = dvd(set1(1.0), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
     s->e.kalker_g = dvd(n, m);
+    s->e.branch = pick(s->major_along_x, _mm256_cmp_pd(m, n, _CMP_GT_OQ),
+                       _mm256_cmp_pd(n, m, _CMP_GT_OQ));
     const v4 inverse_c0 = mul(mul(c0, c0), s->inverse_c0_cubed);
     s->e.a = mul(pick(s->major_along_x, m, n), c0);
     s->e.b = mul(pick(s->major_along_x, n, m), c0);
@@ -313,6 +356,7 @@ LANES void semi_axes_ellipses(const lanes *l, group_state *s)
     s->e.a = a;
     s->e.b = b;
     s->e.kalker_g = dvd(pick(a_le_b, a, b), pick(a_le_b, b, a)); /* wrc__kalker_g */
+    s->e.branch = _mm256_cmp_pd(a, b, _CMP_GT_OQ);
     const v4 ab = mul(a, b);
     s->e.inverse = dvd(set1(1.0), mul(ab, s->h));
     s->e.root_ab = _mm256_sqrt_pd(ab);
@@ -336,67 +380,73 @@ LANES int kalker_slots(const wrc_kalker_cache *cache, v4 nu, int want, v4 *offse
     for (int s = 0; s < used; s++) {
         const v4 hit = _mm256_cmp_pd(nu, set1(cache->slot_poisson[s]), _CMP_EQ_OQ);
         found = _mm256_or_pd(found, hit);
-        at = pick(hit, set1(60.0 * s), at); /* rows[slot][2][10][3] */
+        at = _mm256_or_pd(at, both(hit, set1(60.0 * s))); /* rows[slot][2][10][3]; one hit */
     }
     *offset = at;
     return want & ~_mm256_movemask_pd(found);
 }
 
-/* Kalker's coefficients of the lanes in `want` (prepare.c's flexibilities() lookup): the
- * rows from the cache by loads, or lane by lane through wrc__kalker_cache_use where a nu
- * is new to it, in contact order as the scalar loop goes. */
-LANES void kalker_lanes(wrc_kalker_cache *cache, const lanes *l, const ellipse_lanes *e,
-                         int want, v4 c[3])
+/* wrc__kalker_locate_g in each lane, and the row's place in the cache (from the slots it
+ * holds now): s->kalker_at, kalker_w and kalker_new. */
+LANES void kalker_locate(const wrc_kalker_cache *cache, group_state *s)
 {
-    const v4 branch = _mm256_cmp_pd(e->a, e->b, _CMP_GT_OQ);
+    const ellipse_lanes *e = &s->e;
     v4 offset;
-    if (kalker_slots(cache, l->poisson, want, &offset)) {
-        double nu[4], a[4], b[4], g[4], out[3][4] = {{0}};
-        _mm256_storeu_pd(nu, l->poisson), _mm256_storeu_pd(a, e->a);
-        _mm256_storeu_pd(b, e->b), _mm256_storeu_pd(g, e->kalker_g);
-        for (int j = 0; j < 4; j++) {
-            if (!(want >> j & 1))
-                continue;
-            wrc_creep_coefficients kc;
-            wrc__kalker_cache_use(cache, nu[j]);
-            wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], a[j] > b[j], g[j], &kc);
-            out[0][j] = kc.c11, out[1][j] = kc.c22, out[2][j] = kc.c23;
-        }
-        for (int k = 0; k < 3; k++)
-            c[k] = _mm256_loadu_pd(out[k]);
-        return;
-    }
-    /* wrc__kalker_locate_g: the row and weight */
+    s->kalker_new = kalker_slots(cache, s->mat.poisson, s->prepared, &offset);
     const v4 u = sub(mul(e->kalker_g, set1(10.0)), set1(1.0));
-    const v4 row = trunc4(pick(ge(u, 8.0), set1(8.0), pick(ge(u, 0.0), u, _mm256_setzero_pd())));
-    const v4 wk = sub(u, row);
-    const v4 w = pick(ge(wk, 0.0), pick(le(wk, 1.0), wk, set1(1.0)), _mm256_setzero_pd());
-    const v4 at = add(add(offset, _mm256_and_pd(branch, set1(30.0))), mul(row, set1(3.0)));
-    int i[4];
-    lane_indices(at, i);
+    const v4 row = trunc4(clamp(u, 0.0, 8.0));
+    s->kalker_w = clamp(sub(u, row), 0.0, 1.0);
+    const v4 at = add(add(offset, _mm256_and_pd(e->branch, set1(30.0))), mul(row, set1(3.0)));
+    lane_indices(at, s->kalker_at);
+}
+
+/* The lanes' coefficients through wrc__kalker_cache_use, lane by lane in contact order as
+ * the scalar loop goes, where a nu is new to the cache (which it then changes). */
+static void kalker_new_nu(wrc_kalker_cache *cache, const group_state *s, v4 c[3])
+{
+    double nu[4], br[4], g[4], out[3][4] = {{0}};
+    _mm256_storeu_pd(nu, s->mat.poisson);
+    _mm256_storeu_pd(br, _mm256_and_pd(s->e.branch, set1(1.0)));
+    _mm256_storeu_pd(g, s->e.kalker_g);
+    for (int j = 0; j < 4; j++) {
+        if (!(s->prepared >> j & 1))
+            continue;
+        wrc_creep_coefficients kc;
+        wrc__kalker_cache_use(cache, nu[j]);
+        wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], br[j] != 0.0, g[j], &kc);
+        out[0][j] = kc.c11, out[1][j] = kc.c22, out[2][j] = kc.c23;
+    }
+    for (int k = 0; k < 3; k++)
+        c[k] = _mm256_loadu_pd(out[k]);
+}
+
+/* Kalker's coefficients of the prepared lanes (prepare.c's flexibilities() lookup) at the
+ * rows kalker_locate() found: by loads. */
+LANES void kalker_lanes(const wrc_kalker_cache *cache, const group_state *s, v4 c[3])
+{
     const double *rows = &cache->rows[0][0][0][0];
     v4 lo[3], hi[3]; /* c11, c22, c23 of row k and of k + 1: 6 doubles from rows + i */
-    load_pairs(rows, i, &lo[0], &lo[1]);
-    load_pairs(rows + 2, i, &lo[2], &hi[0]);
-    load_pairs(rows + 4, i, &hi[1], &hi[2]);
+    load_pairs(rows, s->kalker_at, &lo[0], &lo[1]);
+    load_pairs(rows + 2, s->kalker_at, &lo[2], &hi[0]);
+    load_pairs(rows + 4, s->kalker_at, &hi[1], &hi[2]);
     /* wrc__kalker_lerp, whose w == 0 ? lo : lo + w (hi - lo) is lo + w (hi - lo) bit for
      * bit: the table's entries are positive and finite, so at w = 0 that is lo + 0 */
     UNROLLED
     for (int k = 0; k < 3; k++)
-        c[k] = add(lo[k], mul(w, sub(hi[k], lo[k])));
+        c[k] = add(lo[k], mul(s->kalker_w, sub(hi[k], lo[k])));
 }
 
 /* The flexibilities folded into the slips (flexibilities() of prepare.c): the prepared
  * contact's 9 members, a vector each. */
-LANES void flexibilities(const lanes *l, const group_state *s, const v4 c[3],
-                          double inverse_sum, v4 out[9])
+LANES void flexibilities(const group_state *s, const v4 c[3], double inverse_sum, v4 out[9])
 {
     const ellipse_lanes *e = &s->e;
+    const material_lanes *l = &s->mat;
     const v4 inv_ab = mul(e->inverse, s->h), inv_a = mul(e->b, inv_ab);
-    const v4 G_over_a = mul(mul(pick(gt(l->shear, 0.0), l->shear, l->young), e->b), e->inverse);
+    const v4 G_over_a = mul(mul(l->modulus, e->b), e->inverse);
     out[0] = e->a;
     out[1] = e->b;
-    out[2] = mul(mul(mul(l->friction, l->load), inv_ab), set1(inverse_sum));
+    out[2] = mul(mul(l->friction_load, inv_ab), set1(inverse_sum));
     out[3] = mul(mul(mul(l->xi, set1(3.0 / 8.0)), c[0]), G_over_a);
     out[4] = mul(mul(mul(l->eta, set1(3.0 / 8.0)), c[1]), G_over_a);
     out[5] = mul(mul(mul(mul(mul(l->phi, set1(4.0 / M_PI)), c[2]), G_over_a), e->root_ab), inv_a);
@@ -474,10 +524,7 @@ LANES int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
     const int ok = _mm256_movemask_pd(ok_lanes);
     s->prepared = ok & ((1 << prepared) - 1);
     if (s->prepared) {
-        s->l.load = l->load, s->l.young = l->young, s->l.poisson = l->poisson;
-        s->l.shear = l->shear, s->l.friction = l->friction, s->l.xi = l->xi;
-        s->l.eta = l->eta, s->l.phi = l->phi;
-        s->h = shear_divisor(l);
+        material_of(l, s);
         if (semi) {
             semi_axes_ellipses(l, s);
         } else {
@@ -494,17 +541,28 @@ LANES int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
 }
 
 /* The last pass: Kalker's coefficients, the flexibilities, the prepared contacts. */
-LANES void last_pass(wrc_prepared *p, wrc_kalker_cache *cache, const group_state *s,
-                      double inverse_sum)
+LANES void last_pass(wrc_prepared *p, wrc_kalker_cache *cache, group_state *s,
+                      double inverse_sum, int *cache_changed)
 {
     v4 kc[3], f[9];
-    kalker_lanes(cache, &s->l, &s->e, s->prepared, kc);
-    flexibilities(&s->l, s, kc, inverse_sum, f);
+    if (*cache_changed) /* by an earlier group's new nu: its slots again */
+        kalker_locate(cache, s);
+    if (s->kalker_new) {
+        kalker_new_nu(cache, s, kc);
+        *cache_changed = 1;
+    } else {
+        kalker_lanes(cache, s, kc);
+    }
+    flexibilities(s, kc, inverse_sum, f);
     store_prepared(f, s->prepared, p);
 }
 
 /* Groups are taken in blocks, each pass over the whole block, as the scalar path takes its
- * contacts: shorter bodies, whose chains of divisions neighbouring groups can overlap. */
+ * contacts: shorter bodies, whose chains neighbouring groups can overlap. The passes: the
+ * fast test with c0^3, its inverse and the table's abscissa; the table's rows located; the
+ * cube roots' guesses; their last steps; the table's m and n; the ellipses, with Kalker's
+ * rows located; Kalker's coefficients, the flexibilities and the stores. A row is located (its lanes' indices
+ * stored) a pass before it is loaded, so that the loads do not wait on the index's chain. */
 enum { BLOCK_GROUPS = 16 };
 
 /* Contacts [k, k + 4 groups) of c: returns the first refused, or SIZE_MAX. */
@@ -522,23 +580,39 @@ static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_
             refused_at = at + (size_t)__builtin_ctz((unsigned)refused);
         g++;
     }
+    if (cfg->hertz_mode != WRC_HERTZ_EXACT) /* located before their loads, as Kalker's rows */
+        for (size_t i = 0; i < g; i++)
+            if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
+                table_locate(s[i].at, s[i].table_at, &s[i].table_w);
+    /* the cube roots in loops of their own, the guess and the last step apart (a chain
+     * each half as long, more groups in flight): cbrt4() with anywhere 0 */
+    for (size_t i = 0; i < g; i++)
+        if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
+            s[i].c0 = cbrt_guess4(s[i].c0_cubed);
+    for (size_t i = 0; i < g; i++)
+        if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
+            s[i].c0 = cbrt_step4(s[i].c0_cubed, s[i].inverse_c0_cubed, s[i].c0);
     for (size_t i = 0; i < g; i++)
         if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
             hertz_coefficients(cfg, &s[i]);
-    for (size_t i = 0; i < g; i++)
+    for (size_t i = 0; i < g; i++) {
         if (s[i].prepared && s[i].kind != WRC_GEOMETRY_SEMI_AXES)
             hertz_ellipses(&s[i]);
+        if (s[i].prepared)
+            kalker_locate(cache, &s[i]);
+    }
+    int cache_changed = 0;
     for (size_t i = 0; i < g; i++)
         if (s[i].prepared)
-            last_pass(p + k + 4 * i, cache, &s[i], inverse_sum);
+            last_pass(p + k + 4 * i, cache, &s[i], inverse_sum, &cache_changed);
     return refused_at;
 }
 
 size_t wrc__check_prepare_avx2(const wrc_config *cfg, const wrc_contact *c, size_t first,
                                size_t n, size_t kept, wrc_prepared *p, wrc_kalker_cache *cache)
 {
-    const double inverse_sum = 1.0 / cfg->pressure_sum;
     size_t k = first;
+    const double inverse_sum = n - k >= 4 ? 1.0 / cfg->pressure_sum : 0.0; /* (the lanes') */
     while (n - k >= 4) {
         const size_t groups = (n - k) / 4 < BLOCK_GROUPS ? (n - k) / 4 : BLOCK_GROUPS;
         const size_t refused = block(cfg, c, k, groups, kept, p, cache, inverse_sum);
