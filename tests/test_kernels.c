@@ -79,8 +79,9 @@ static void fast_kernels_match_the_reference(void **state)
 }
 
 /* The kernel's whole contacts (batch.c) against its rows followed by wrc__finish_rows()
- * (the openmp backend's rows strategy): the same bits, as the openmp backend promises;
- * and rows split at any row (a thread's share starts mid-contact) give each row's bits. */
+ * (the openmp backend's rows strategy): the same bits, as the openmp backend promises,
+ * for a batch and for each contact alone; and rows split at any row (a thread's share
+ * starts mid-contact) give each row's bits. */
 static void whole_contacts_match_rows_bit_for_bit(void **state)
 {
     (void)state;
@@ -127,6 +128,14 @@ static void whole_contacts_match_rows_bit_for_bit(void **state)
                 for (int k = 0; k < N; k++)
                     wrc__finish_rows(&cfg, &prep[k], &ws.rows[(size_t)k * n0], (int)n0, &by_rows[k]);
                 assert_memory_equal(whole, by_rows, sizeof whole);
+                /* a call of one contact (fast_kernel.h's ONE_FN where its rows fit in 3
+                 * vectors: here 1, 2 and 3 of them, as the shapes and kernels give; the
+                 * general path for the rest and for f = 0): the same bits */
+                for (int k = 0; k < N; k++) {
+                    wrc_result one;
+                    fn(&cfg, &prep[k], 1, &one, ws.scratch);
+                    assert_memory_equal(&one, &by_rows[k], sizeof one);
+                }
                 /* three shares split mid-contact, as threads take them */
                 wrc_row_sum *split = malloc(total * sizeof *split);
                 assert_non_null(split);

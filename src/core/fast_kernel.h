@@ -19,12 +19,39 @@
 
 #include <string.h>
 
+/* ONE_FN's short loops over its vectors unrolled whatever their bodies' size, so that
+ * its arrays of vectors stay in registers */
+#if defined(__clang__)
+#define WRC_UNROLLED _Pragma("clang loop unroll(full)")
+#elif defined(__GNUC__)
+#define WRC_UNROLLED _Pragma("GCC unroll 4")
+#else
+#define WRC_UNROLLED
+#endif
+/* WRC_OPAQUE(v): v taken to change here (it does not), so what was formed from it before
+ * is formed again after instead of being kept. WRC_LAUNDER(p): the same for a pointer,
+ * so that what it points to is loaded again after (and not kept in registers). Neither
+ * changes a value: without them (other compilers) the results are the same. */
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define WRC_OPAQUE(v) __asm__("" : "+x"(v))
+#else
+#define WRC_OPAQUE(v) ((void)0)
+#endif
+#if defined(__GNUC__)
+#define WRC_LAUNDER(p) __asm__ volatile("" : "+r"(p))
+#else
+#define WRC_LAUNDER(p) ((void)0)
+#endif
+
 #define WRC_CAT_(a, b) a##b
 #define WRC_CAT(a, b) WRC_CAT_(a, b)
 #define GROUP_FN WRC_CAT(NAME, _group)
 #define SUMS_FN WRC_CAT(NAME, _group_sums)
 #define ROWS_FN WRC_CAT(NAME, _row_constants)
 #define SLIP_FN WRC_CAT(NAME, _slip_k)
+#define ONE_FN WRC_CAT(NAME, _one)
+#define ONE_ROWS_FN WRC_CAT(NAME, _one_rows)
+#define ONE_SUMS_FN WRC_CAT(NAME, _one_sums)
 /* the diagnostic build's count: the lanes a vector's VRATIO_SQRT divided */
 #ifdef VHALF_LO
 #define WRC_DIVIDED_LANES(bits) \
@@ -195,6 +222,190 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
     SUMS_FN(L, l0, live, U, sfx, sfy, sfy2, nslip, rows, quads, area);
 }
 
+/* One contact's rows' constants, Sum S_j and slip counts, a vector of rows each: kept in
+ * memory by ONE_FN (see there). */
+typedef struct {
+    V dxcx, dxcy, dxcsay, rb, rb2, sfy2, nslip;
+} WRC_CAT(NAME, _one_vec);
+
+/* Pass 1 for the U vectors of rows of contact p, lane by lane the operations of
+ * PASS1_ROWS (the lanes past the rows read the tables' zero padding: h = 0, no slip). */
+static inline __attribute__((always_inline)) void
+ONE_ROWS_FN(const wrc_config *cfg, const wrc_prepared *p, int U, WRC_CAT(NAME, _one_vec) * m)
+{
+    const int parabolic = cfg->bound == WRC_BOUND_PARABOLIC;
+    const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
+    const REAL *rowbt = LANE_TABLES(cfg->tables)->rowb[parabolic];
+    const V a = VSET1((REAL)p->a), b = VSET1((REAL)p->b), cx = VSET1((REAL)p->cx);
+    const V cy = VSET1((REAL)p->cy), cs = VSET1((REAL)p->cs);
+    const V scale = VSET1((REAL)p->traction_scale), tim = VSET1((REAL)2 / (REAL)cfg->grid_x);
+    WRC_UNROLLED
+    for (int u = 0; u < U; u++) {
+        V y = VMUL(b, VLOADU(ybt + u * VW)), ay = VMUL(a, VLOADU(sqt + u * VW));
+        V dx = VMUL(ay, tim), rb = VMUL(scale, VLOADU(rowbt + u * VW));
+        m[u].dxcx = VMUL(dx, VSUB(cx, VMUL(cs, y)));
+        m[u].dxcy = VMUL(dx, cy);
+        m[u].dxcsay = VMUL(VMUL(dx, cs), ay);
+        m[u].rb = rb;
+        m[u].rb2 = VMUL(rb, rb);
+        m[u].sfy2 = m[u].nslip = VSET1(0);
+    }
+}
+
+/* The sums of ONE_FN's U vectors (the operations of SUMS_FN, y, a(y) and dA formed again
+ * as pass 1 forms them) summed in row order to the result, as wrc__finish_rows() sums
+ * them. */
+static inline __attribute__((always_inline)) void
+ONE_SUMS_FN(const wrc_config *cfg, const wrc_prepared *p, int U, const V *sfx, const V *sfy,
+            const WRC_CAT(NAME, _one_vec) * m, int all_slip, wrc_result *out)
+{
+    enum { MAXL = 3 * VW };
+    const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
+    const REAL two_inv_m0 = (REAL)2 / (REAL)cfg->grid_x;
+    const V a = VSET1((REAL)p->a), b = VSET1((REAL)p->b), tim = VSET1(two_inv_m0);
+    const V bdy = VSET1((REAL)p->b * ((REAL)2 / (REAL)cfg->grid_y)), m0v = VSET1((REAL)cfg->grid_x);
+    REAL o[5][MAXL];
+    WRC_UNROLLED
+    for (int u = 0; u < U; u++) {
+        V y = VMUL(b, VLOADU(ybt + u * VW)), ay = VMUL(a, VLOADU(sqt + u * VW));
+        V dA = VMUL(VMUL(ay, tim), bdy);
+        V nslip = VADD(m[u].nslip, VSET1((REAL)all_slip)); /* exact: small integers */
+        V sxp = VSUB(VMUL(VSET1(two_inv_m0), m[u].sfy2), sfy[u]); /* sum of xr_j p_y,j */
+        VSTOREU(o[0] + u * VW, VMUL(sfx[u], dA));
+        VSTOREU(o[1] + u * VW, VMUL(sfy[u], dA));
+        VSTOREU(o[2] + u * VW, VMUL(VSUB(VMUL(ay, sxp), VMUL(y, sfx[u])), dA));
+        VSTOREU(o[3] + u * VW, VMUL(VSUB(m0v, nslip), dA));
+        VSTOREU(o[4] + u * VW, VMUL(m0v, dA));
+    }
+    REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
+    for (int r = 0; r < cfg->grid_y; r++) {
+        fx += o[0][r];
+        fy += o[1][r];
+        mz += o[2][r];
+        adhered += o[3][r];
+        area += o[4][r];
+    }
+    wrc__set_result(out, p, (double)fx, (double)fy, (double)mz,
+                    area > 0 ? (double)(adhered / area) : 0.0);
+}
+
+/* A call of one contact whose rows fit in U <= 3 vectors (U a constant at each call; no
+ * row with f = 0): all its vectors in one cell loop (the general path runs 10 rows of
+ * doubles as a group of 2 vectors and then one of 1, whose chains then do not overlap),
+ * pass 1 without the lane arrays, the sums straight to the result. Lane by lane the
+ * operations of GROUP_FN, so the bits are the general path's. The rows' constants, Sum S_j
+ * and the slip counts stay in memory (m, its pointer laundered through an empty asm at
+ * each cell so that they are loaded there, as operands), which leaves the 16 registers to
+ * the 4 U loop-carried px, py and sums and the cell's temporaries: a group of 3 vectors
+ * with all of it in registers spills (a single contact 40 % slower). */
+static inline __attribute__((always_inline)) void
+ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int U)
+{
+    const int m0 = cfg->grid_x, parabolic = cfg->bound == WRC_BOUND_PARABOLIC;
+    const REAL *xct = LANE_TABLES(cfg->tables)->xc;
+    const REAL *cbt = LANE_TABLES(cfg->tables)->cb[parabolic];
+    const REAL *cb2t = LANE_TABLES(cfg->tables)->cb2[parabolic];
+    WRC_CAT(NAME, _one_vec) mem[3], *m = mem;
+    V px[3], py[3], sfx[3], sfy[3];
+    const V zero = VSET1(0), one = VSET1(1);
+    int all_slip = 0; /* cells at which every row slips */
+    /* the last vector's lanes that hold rows (a(y) / a > 0; 0 in the padding): its lanes
+     * past them never slip, and its k there is left unspecified (never summed) */
+    const int last = VANY(VGT(VLOADU(LANE_TABLES(cfg->tables)->sq + (U - 1) * VW), zero));
+    ONE_ROWS_FN(cfg, p, U, m);
+    WRC_UNROLLED
+    for (int u = 0; u < U; u++)
+        px[u] = py[u] = sfx[u] = sfy[u] = zero;
+    for (int j = 0; j < m0 - 1; j++) {
+        WRC_LAUNDER(m); /* m's values loaded at this cell (above) */
+        const V xc = VSET1(xct[j]), cb2 = VSET1(cb2t[j]);
+        V hx[3], hy[3], m2[3], slip[3];
+        V any = zero;
+        WRC_UNROLLED
+        for (int u = 0; u < U; u++) {
+            hx[u] = VSUB(px[u], m[u].dxcx);
+            hy[u] = VSUB(py[u], VFMADD(m[u].dxcsay, xc, m[u].dxcy));
+            m2[u] = VFMADD(hx[u], hx[u], VMUL(hy[u], hy[u]));
+            slip[u] = VGT(m2[u], VMUL(m[u].rb2, cb2));
+            any = VOR(any, slip[u]);
+        }
+        if (VANY(any)) {
+            const V cb = VSET1(cbt[j]);
+            /* m2 and the test formed again from h (opaque, so the first ones are not
+             * kept): across the branch only h and the sums are live, in registers */
+            WRC_UNROLLED
+            for (int u = 0; u < U; u++) {
+                WRC_OPAQUE(hx[u]);
+                WRC_OPAQUE(hy[u]);
+                m2[u] = VFMADD(hx[u], hx[u], VMUL(hy[u], hy[u]));
+                slip[u] = VGT(m2[u], VMUL(m[u].rb2, cb2));
+            }
+            int every = 1;
+            WRC_UNROLLED
+            for (int u = 0; u < U; u++)
+                every &= VANY(slip[u]) == (u < U - 1 ? (1 << VW) - 1 : last);
+            if (every) { /* every row slips: no blend, no mask, the count one integer */
+                WRC_UNROLLED
+                for (int u = 0; u < U; u++) {
+                    const int bits = u < U - 1 ? (1 << VW) - 1 : last;
+                    V k = VRATIO_SQRT(VMUL(m[u].rb, cb), m2[u], bits);
+                    (void)bits; /* the generic kernel's VRATIO_SQRT divides every lane */
+#ifdef WRC_COUNT_DIVIDER
+                    wrc__divider_lanes += WRC_DIVIDED_LANES(bits);
+#endif
+                    px[u] = VMUL(k, hx[u]);
+                    py[u] = VMUL(k, hy[u]);
+                }
+                all_slip++;
+            } else {
+                WRC_UNROLLED
+                for (int u = 0; u < U; u++) {
+                    V k = SLIP_FN((const REAL *)&m[u].rb, cb, m2[u], slip[u], 0);
+                    px[u] = VMUL(k, hx[u]);
+                    py[u] = VMUL(k, hy[u]);
+                    m[u].nslip = VADD(m[u].nslip, VAND(slip[u], one));
+                }
+            }
+        } else {
+            WRC_UNROLLED
+            for (int u = 0; u < U; u++) {
+                px[u] = hx[u];
+                py[u] = hy[u];
+            }
+        }
+        WRC_UNROLLED
+        for (int u = 0; u < U; u++) {
+            sfx[u] = VADD(sfx[u], px[u]);
+            sfy[u] = VADD(sfy[u], py[u]);
+            m[u].sfy2 = VADD(m[u].sfy2, sfy[u]);
+        }
+    }
+    /* the trailing edge: no traction, slipping where h != 0 */
+    WRC_LAUNDER(m); /* loaded again here, not kept from the loop in registers */
+    const V xc = VSET1(xct[m0 - 1]);
+    WRC_UNROLLED
+    for (int u = 0; u < U; u++) {
+        V hx = VSUB(px[u], m[u].dxcx);
+        V hy = VSUB(py[u], VFMADD(m[u].dxcsay, xc, m[u].dxcy));
+        V m2 = VFMADD(hx, hx, VMUL(hy, hy));
+        m[u].nslip = VADD(m[u].nslip, VAND(VGT(m2, zero), one));
+    }
+    ONE_SUMS_FN(cfg, p, U, sfx, sfy, m, all_slip, out);
+}
+
+/* ONE_FN for 1, 2 and 3 vectors, each a function of its own (its registers allocated
+ * apart from the general path's) */
+#define ONE_INSTANCE(u)                                                                  \
+    static __attribute__((noinline)) void WRC_CAT(NAME, _one##u)(                         \
+        const wrc_config *cfg, const wrc_prepared *p, wrc_result *out)                    \
+    {                                                                                    \
+        ONE_FN(cfg, p, out, u);                                                          \
+    }
+ONE_INSTANCE(1)
+ONE_INSTANCE(2)
+ONE_INSTANCE(3)
+#undef ONE_INSTANCE
+
 /* Pass 1's rows r0..r1-1 of contact p into lanes o + r, in vectors of P##T (V or HV:
  * the full width or half of it), the same operations lane by lane either way. */
 #define PASS1_ROWS(P, p, r0, r1, o)                                                      \
@@ -317,6 +528,16 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
 {
     const size_t n0 = (size_t)cfg->grid_y, len = count * n0, stride = len + WRC_LANE_PAD;
     REAL *S = scratch, *area = S + WRC_LANE_ARRAYS_ROWS * stride, *quads = area + stride;
+    if (count == 1 && n0 <= 3 * VW && prep->traction_scale != 0 &&
+        (REAL)prep->traction_scale != 0) { /* one contact in one group (ONE_FN) */
+        if (n0 <= VW)
+            WRC_CAT(NAME, _one1)(cfg, prep, results);
+        else if (n0 <= 2 * VW)
+            WRC_CAT(NAME, _one2)(cfg, prep, results);
+        else
+            WRC_CAT(NAME, _one3)(cfg, prep, results);
+        return;
+    }
     WRC_CAT(NAME, _run)(cfg, prep, 0, len, NULL, S, quads, area);
     /* a row's four sums as one vector (GCC's vector extension: one add a row, lane by
      * lane the IEEE additions of the scalar code); two contacts at a time, whose chains
@@ -357,6 +578,12 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
 #undef SET_RESULT_FN
 #undef PASS1_ROWS
 #undef SLIP_FN
+#undef ONE_FN
+#undef WRC_UNROLLED
+#undef WRC_OPAQUE
+#undef WRC_LAUNDER
+#undef ONE_ROWS_FN
+#undef ONE_SUMS_FN
 #undef LANE_TABLES
 #undef WRC_DIVIDED_LANES
 #undef GROUP_FN
