@@ -523,21 +523,12 @@ void NAME(const wrc_config *cfg, const wrc_prepared *prep, size_t first, size_t 
  * by vector stores), and each contact's are summed in row order in REAL, the operations
  * of wrc__finish_rows() on the same values, so the bits are those of NAME() followed by
  * wrc__finish_rows() (the openmp backend's rows strategy). */
-void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, size_t count,
-                              wrc_result *results, void *scratch)
+static __attribute__((noinline)) void
+WRC_CAT(NAME, _contacts_lanes)(const wrc_config *cfg, const wrc_prepared *prep, size_t count,
+                               wrc_result *results, void *scratch)
 {
     const size_t n0 = (size_t)cfg->grid_y, len = count * n0, stride = len + WRC_LANE_PAD;
     REAL *S = scratch, *area = S + WRC_LANE_ARRAYS_ROWS * stride, *quads = area + stride;
-    if (count == 1 && n0 <= 3 * VW && prep->traction_scale != 0 &&
-        (REAL)prep->traction_scale != 0) { /* one contact in one group (ONE_FN) */
-        if (n0 <= VW)
-            WRC_CAT(NAME, _one1)(cfg, prep, results);
-        else if (n0 <= 2 * VW)
-            WRC_CAT(NAME, _one2)(cfg, prep, results);
-        else
-            WRC_CAT(NAME, _one3)(cfg, prep, results);
-        return;
-    }
     WRC_CAT(NAME, _run)(cfg, prep, 0, len, NULL, S, quads, area);
     /* a row's four sums as one vector (GCC's vector extension: one add a row, lane by
      * lane the IEEE additions of the scalar code); two contacts at a time, whose chains
@@ -572,6 +563,23 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
         }
         SET_RESULT_FN(&results[k], &prep[k], sum, total);
     }
+}
+
+/* Contacts 0..count-1 whole: a call of one contact whose rows fit in 3 vectors (and no
+ * zero bound) by ONE_FN, the rest through the lane arrays (NAME_contacts_lanes; a
+ * function of its own so that the test here leaves its code as it was). */
+void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, size_t count,
+                              wrc_result *results, void *scratch)
+{
+    const size_t n0 = (size_t)cfg->grid_y;
+    if (count != 1 || n0 > 3 * VW || prep->traction_scale == 0 || (REAL)prep->traction_scale == 0)
+        WRC_CAT(NAME, _contacts_lanes)(cfg, prep, count, results, scratch);
+    else if (n0 <= VW)
+        WRC_CAT(NAME, _one1)(cfg, prep, results);
+    else if (n0 <= 2 * VW)
+        WRC_CAT(NAME, _one2)(cfg, prep, results);
+    else
+        WRC_CAT(NAME, _one3)(cfg, prep, results);
 }
 
 #undef ROWS_FN
