@@ -155,7 +155,7 @@ static void whole_contacts_match_rows_bit_for_bit(void **state)
 /* The diagnostic build: the kernel's own count of divider lanes equals the count replayed
  * from the reference kernel's slip map (a vector of VW rows, with AVX2 each 128-bit half,
  * takes its lanes at a cell, the trailing edge column excepted, where any of its rows
- * slips). */
+ * slips), for the batch and for each contact alone. */
 static void kernel_counts_its_divider_lanes(void **state)
 {
     (void)state;
@@ -198,6 +198,20 @@ static void kernel_counts_its_divider_lanes(void **state)
                       wrc__divider_lanes, want);
         assert_true(want > 0);
         assert_true(wrc__divider_lanes == want);
+        /* each contact alone (a call of one contact: its own vectors from its row 0) */
+        for (size_t k = 0; k < N; k++) {
+            unsigned long long want1 = 0;
+            for (size_t l = 0; l < G; l += vw)
+                for (size_t j = 0; j + 1 < G; j++) {
+                    int any = 0;
+                    for (size_t row = l; row < l + vw && row < G; row++)
+                        any |= slip[(k * G + row) * G + j];
+                    want1 += any ? vw : 0;
+                }
+            wrc__divider_lanes = 0;
+            assert_int_equal(wrc_solve(s, &c[k], 1, r, NULL), WRC_OK);
+            assert_true(wrc__divider_lanes == want1);
+        }
         wrc_solver_destroy(s);
     }
 }
