@@ -19,8 +19,8 @@
 
 #include <string.h>
 
-/* ONE_FN's short loops over its vectors unrolled whatever their bodies' size, so that
- * its arrays of vectors stay in registers */
+/* ONE_GROUP_FN's short loops over its vectors unrolled whatever their bodies' size, so
+ * that its arrays of vectors stay in registers */
 #if defined(__clang__)
 #define WRC_UNROLLED _Pragma("clang loop unroll(full)")
 #elif defined(__GNUC__)
@@ -28,21 +28,6 @@
 #else
 #define WRC_UNROLLED
 #endif
-/* WRC_OPAQUE(v): v taken to change here (it does not), so what was formed from it before
- * is formed again after instead of being kept. WRC_LAUNDER(p): the same for a pointer,
- * so that what it points to is loaded again after (and not kept in registers). Neither
- * changes a value: without them (other compilers) the results are the same. */
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-#define WRC_OPAQUE(v) __asm__("" : "+x"(v))
-#else
-#define WRC_OPAQUE(v) ((void)0)
-#endif
-#if defined(__GNUC__)
-#define WRC_LAUNDER(p) __asm__ volatile("" : "+r"(p))
-#else
-#define WRC_LAUNDER(p) ((void)0)
-#endif
-
 #define WRC_CAT_(a, b) a##b
 #define WRC_CAT(a, b) WRC_CAT_(a, b)
 #define GROUP_FN WRC_CAT(NAME, _group)
@@ -51,7 +36,8 @@
 #define SLIP_FN WRC_CAT(NAME, _slip_k)
 #define ONE_FN WRC_CAT(NAME, _one)
 #define ONE_ROWS_FN WRC_CAT(NAME, _one_rows)
-#define ONE_SUMS_FN WRC_CAT(NAME, _one_sums)
+#define ONE_SUMS_FN WRC_CAT(NAME, _one_sums_fn)
+#define ONE_GROUP_FN WRC_CAT(NAME, _one_group)
 /* the diagnostic build's count: the lanes a vector's VRATIO_SQRT divided */
 #ifdef VHALF_LO
 #define WRC_DIVIDED_LANES(bits) \
@@ -222,16 +208,19 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
     SUMS_FN(L, l0, live, U, sfx, sfy, sfy2, nslip, rows, quads, area);
 }
 
-/* One contact's rows' constants, Sum S_j and slip counts, a vector of rows each: kept in
- * memory by ONE_FN (see there). */
+/* A vector of one contact's rows: its constants, Sum S_j and slip count. */
 typedef struct {
     V dxcx, dxcy, dxcsay, rb, rb2, sfy2, nslip;
 } WRC_CAT(NAME, _one_vec);
+/* the rows' sums of a call of one contact, lane by lane: fx, fy, mz, adhered area, area */
+typedef REAL WRC_CAT(NAME, _one_sums)[5][3 * VW];
 
-/* Pass 1 for the U vectors of rows of contact p, lane by lane the operations of
- * PASS1_ROWS (the lanes past the rows read the tables' zero padding: h = 0, no slip). */
+/* Pass 1 for vectors u0..u0+U-1 of contact p's rows (rows u VW ..), lane by lane the
+ * operations of PASS1_ROWS (the lanes past the rows read the tables' zero padding: h = 0,
+ * no slip). */
 static inline __attribute__((always_inline)) void
-ONE_ROWS_FN(const wrc_config *cfg, const wrc_prepared *p, int U, WRC_CAT(NAME, _one_vec) * m)
+ONE_ROWS_FN(const wrc_config *cfg, const wrc_prepared *p, int u0, int U,
+            WRC_CAT(NAME, _one_vec) * m)
 {
     const int parabolic = cfg->bound == WRC_BOUND_PARABOLIC;
     const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
@@ -241,8 +230,9 @@ ONE_ROWS_FN(const wrc_config *cfg, const wrc_prepared *p, int U, WRC_CAT(NAME, _
     const V scale = VSET1((REAL)p->traction_scale), tim = VSET1((REAL)2 / (REAL)cfg->grid_x);
     WRC_UNROLLED
     for (int u = 0; u < U; u++) {
-        V y = VMUL(b, VLOADU(ybt + u * VW)), ay = VMUL(a, VLOADU(sqt + u * VW));
-        V dx = VMUL(ay, tim), rb = VMUL(scale, VLOADU(rowbt + u * VW));
+        const int r = (u0 + u) * VW;
+        V y = VMUL(b, VLOADU(ybt + r)), ay = VMUL(a, VLOADU(sqt + r));
+        V dx = VMUL(ay, tim), rb = VMUL(scale, VLOADU(rowbt + r));
         m[u].dxcx = VMUL(dx, VSUB(cx, VMUL(cs, y)));
         m[u].dxcy = VMUL(dx, cy);
         m[u].dxcsay = VMUL(VMUL(dx, cs), ay);
@@ -252,74 +242,56 @@ ONE_ROWS_FN(const wrc_config *cfg, const wrc_prepared *p, int U, WRC_CAT(NAME, _
     }
 }
 
-/* The sums of ONE_FN's U vectors (the operations of SUMS_FN, y, a(y) and dA formed again
- * as pass 1 forms them) summed in row order to the result, as wrc__finish_rows() sums
- * them. */
+/* The rows' sums of ONE_GROUP_FN's vectors to o, the operations of SUMS_FN (y, a(y) and
+ * dA formed again as pass 1 forms them). */
 static inline __attribute__((always_inline)) void
-ONE_SUMS_FN(const wrc_config *cfg, const wrc_prepared *p, int U, const V *sfx, const V *sfy,
-            const WRC_CAT(NAME, _one_vec) * m, int all_slip, wrc_result *out)
+ONE_SUMS_FN(const wrc_config *cfg, const wrc_prepared *p, int u0, int U, const V *sfx,
+            const V *sfy, const WRC_CAT(NAME, _one_vec) * m, int all_slip,
+            WRC_CAT(NAME, _one_sums) o)
 {
-    enum { MAXL = 3 * VW };
     const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
     const REAL two_inv_m0 = (REAL)2 / (REAL)cfg->grid_x;
     const V a = VSET1((REAL)p->a), b = VSET1((REAL)p->b), tim = VSET1(two_inv_m0);
     const V bdy = VSET1((REAL)p->b * ((REAL)2 / (REAL)cfg->grid_y)), m0v = VSET1((REAL)cfg->grid_x);
-    REAL o[5][MAXL];
     WRC_UNROLLED
     for (int u = 0; u < U; u++) {
-        V y = VMUL(b, VLOADU(ybt + u * VW)), ay = VMUL(a, VLOADU(sqt + u * VW));
+        const int r = (u0 + u) * VW;
+        V y = VMUL(b, VLOADU(ybt + r)), ay = VMUL(a, VLOADU(sqt + r));
         V dA = VMUL(VMUL(ay, tim), bdy);
         V nslip = VADD(m[u].nslip, VSET1((REAL)all_slip)); /* exact: small integers */
         V sxp = VSUB(VMUL(VSET1(two_inv_m0), m[u].sfy2), sfy[u]); /* sum of xr_j p_y,j */
-        VSTOREU(o[0] + u * VW, VMUL(sfx[u], dA));
-        VSTOREU(o[1] + u * VW, VMUL(sfy[u], dA));
-        VSTOREU(o[2] + u * VW, VMUL(VSUB(VMUL(ay, sxp), VMUL(y, sfx[u])), dA));
-        VSTOREU(o[3] + u * VW, VMUL(VSUB(m0v, nslip), dA));
-        VSTOREU(o[4] + u * VW, VMUL(m0v, dA));
+        VSTOREU(o[0] + r, VMUL(sfx[u], dA));
+        VSTOREU(o[1] + r, VMUL(sfy[u], dA));
+        VSTOREU(o[2] + r, VMUL(VSUB(VMUL(ay, sxp), VMUL(y, sfx[u])), dA));
+        VSTOREU(o[3] + r, VMUL(VSUB(m0v, nslip), dA));
+        VSTOREU(o[4] + r, VMUL(m0v, dA));
     }
-    REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
-    for (int r = 0; r < cfg->grid_y; r++) {
-        fx += o[0][r];
-        fy += o[1][r];
-        mz += o[2][r];
-        adhered += o[3][r];
-        area += o[4][r];
-    }
-    wrc__set_result(out, p, (double)fx, (double)fy, (double)mz,
-                    area > 0 ? (double)(adhered / area) : 0.0);
 }
 
-/* A call of one contact whose rows fit in U <= 3 vectors (U a constant at each call; no
- * row with f = 0): all its vectors in one cell loop (the general path runs 10 rows of
- * doubles as a group of 2 vectors and then one of 1, whose chains then do not overlap),
- * pass 1 without the lane arrays, the sums straight to the result. Lane by lane the
- * operations of GROUP_FN, so the bits are the general path's. The rows' constants, Sum S_j
- * and the slip counts stay in memory (m, its pointer laundered through an empty asm at
- * each cell so that they are loaded there, as operands), which leaves the 16 registers to
- * the 4 U loop-carried px, py and sums and the cell's temporaries: a group of 3 vectors
- * with all of it in registers spills (a single contact 40 % slower). */
+/* Vectors u0..u0+U-1 (U <= 2, a constant at each call) of a call of one contact with no
+ * row of f = 0, in one cell loop: pass 1 without the lane arrays, the rows' sums to o.
+ * Lane by lane the operations of GROUP_FN, so the bits are the general path's. `last`:
+ * the lanes of vector u0+U-1 that hold rows (its lanes past them never slip; its k there
+ * is left unspecified, never summed). */
 static inline __attribute__((always_inline)) void
-ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int U)
+ONE_GROUP_FN(const wrc_config *cfg, const wrc_prepared *p, int u0, const int U, int last,
+             WRC_CAT(NAME, _one_sums) o)
 {
     const int m0 = cfg->grid_x, parabolic = cfg->bound == WRC_BOUND_PARABOLIC;
     const REAL *xct = LANE_TABLES(cfg->tables)->xc;
     const REAL *cbt = LANE_TABLES(cfg->tables)->cb[parabolic];
     const REAL *cb2t = LANE_TABLES(cfg->tables)->cb2[parabolic];
-    WRC_CAT(NAME, _one_vec) mem[3], *m = mem;
-    V px[3], py[3], sfx[3], sfy[3];
+    WRC_CAT(NAME, _one_vec) mem[2], *m = mem;
+    V px[2], py[2], sfx[2], sfy[2];
     const V zero = VSET1(0), one = VSET1(1);
     int all_slip = 0; /* cells at which every row slips */
-    /* the last vector's lanes that hold rows (a(y) / a > 0; 0 in the padding): its lanes
-     * past them never slip, and its k there is left unspecified (never summed) */
-    const int last = VANY(VGT(VLOADU(LANE_TABLES(cfg->tables)->sq + (U - 1) * VW), zero));
-    ONE_ROWS_FN(cfg, p, U, m);
+    ONE_ROWS_FN(cfg, p, u0, U, m);
     WRC_UNROLLED
     for (int u = 0; u < U; u++)
         px[u] = py[u] = sfx[u] = sfy[u] = zero;
     for (int j = 0; j < m0 - 1; j++) {
-        WRC_LAUNDER(m); /* m's values loaded at this cell (above) */
         const V xc = VSET1(xct[j]), cb2 = VSET1(cb2t[j]);
-        V hx[3], hy[3], m2[3], slip[3];
+        V hx[2], hy[2], m2[2], slip[2];
         V any = zero;
         WRC_UNROLLED
         for (int u = 0; u < U; u++) {
@@ -331,15 +303,6 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
         }
         if (VANY(any)) {
             const V cb = VSET1(cbt[j]);
-            /* m2 and the test formed again from h (opaque, so the first ones are not
-             * kept): across the branch only h and the sums are live, in registers */
-            WRC_UNROLLED
-            for (int u = 0; u < U; u++) {
-                WRC_OPAQUE(hx[u]);
-                WRC_OPAQUE(hy[u]);
-                m2[u] = VFMADD(hx[u], hx[u], VMUL(hy[u], hy[u]));
-                slip[u] = VGT(m2[u], VMUL(m[u].rb2, cb2));
-            }
             int every = 1;
             WRC_UNROLLED
             for (int u = 0; u < U; u++)
@@ -381,7 +344,6 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
         }
     }
     /* the trailing edge: no traction, slipping where h != 0 */
-    WRC_LAUNDER(m); /* loaded again here, not kept from the loop in registers */
     const V xc = VSET1(xct[m0 - 1]);
     WRC_UNROLLED
     for (int u = 0; u < U; u++) {
@@ -390,7 +352,38 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
         V m2 = VFMADD(hx, hx, VMUL(hy, hy));
         m[u].nslip = VADD(m[u].nslip, VAND(VGT(m2, zero), one));
     }
-    ONE_SUMS_FN(cfg, p, U, sfx, sfy, m, all_slip, out);
+    ONE_SUMS_FN(cfg, p, u0, U, sfx, sfy, m, all_slip, o);
+}
+
+/* A call of one contact whose rows fit in U <= 3 vectors (no row with f = 0): its groups
+ * (2 vectors, then the third alone) with pass 1 in registers, no lane arrays and no
+ * padding copies, the rows' sums in row order straight to the result, as
+ * wrc__finish_rows() sums them. (All 3 vectors in one cell loop, their constants
+ * reloaded from memory at each cell so that px, py and the sums fit in the 16 registers,
+ * measured 2.5 % slower in double on Zen 1: a 256-bit load is two there.) */
+static inline __attribute__((always_inline)) void
+ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int U)
+{
+    /* the last vector's lanes that hold rows: a(y) / a > 0 (0 in the tables' padding) */
+    const int last = VANY(VGT(VLOADU(LANE_TABLES(cfg->tables)->sq + (U - 1) * VW), VSET1(0)));
+    WRC_CAT(NAME, _one_sums) o;
+    if (U == 1)
+        ONE_GROUP_FN(cfg, p, 0, 1, last, o);
+    else {
+        ONE_GROUP_FN(cfg, p, 0, 2, U == 2 ? last : (1 << VW) - 1, o);
+        if (U == 3)
+            ONE_GROUP_FN(cfg, p, 2, 1, last, o);
+    }
+    REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
+    for (int r = 0; r < cfg->grid_y; r++) {
+        fx += o[0][r];
+        fy += o[1][r];
+        mz += o[2][r];
+        adhered += o[3][r];
+        area += o[4][r];
+    }
+    wrc__set_result(out, p, (double)fx, (double)fy, (double)mz,
+                    area > 0 ? (double)(adhered / area) : 0.0);
 }
 
 /* ONE_FN for 1, 2 and 3 vectors, each a function of its own (its registers allocated
@@ -588,10 +581,9 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
 #undef SLIP_FN
 #undef ONE_FN
 #undef WRC_UNROLLED
-#undef WRC_OPAQUE
-#undef WRC_LAUNDER
 #undef ONE_ROWS_FN
 #undef ONE_SUMS_FN
+#undef ONE_GROUP_FN
 #undef LANE_TABLES
 #undef WRC_DIVIDED_LANES
 #undef GROUP_FN
