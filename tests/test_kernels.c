@@ -97,7 +97,10 @@ static void whole_contacts_match_rows_bit_for_bit(void **state)
         c[k].load = rng_uniform(&rng, 5e3, 1.2e5);
         c[k].friction = k == 7 ? 0 : rng_uniform(&rng, 0.1, 0.5); /* a zero bound too */
     }
-    static const int shapes[][2] = {{10, 10}, {3, 1}, {7, 5}, {12, 19}};
+    /* rows: 10, 1, 5, 19, 8, 12 (with AVX2 a call of one contact then runs 2 vectors +
+     * a half one, 1, 1 + half, the general path, 2 and 2 + 1 in double; 1 + half, 1, 1,
+     * 2 + half, 1 and 1 + half in float) */
+    static const int shapes[][2] = {{10, 10}, {3, 1}, {7, 5}, {12, 19}, {6, 8}, {9, 12}};
     static const wrc_kernel kernels[] = {WRC_KERNEL_GENERIC, WRC_KERNEL_AVX2};
     int ran = 0;
     for (int p = 0; p < 2; p++)

@@ -19,7 +19,7 @@
 
 #include <string.h>
 
-/* ONE_GROUP_FN's short loops over its vectors unrolled whatever their bodies' size, so
+/* fast_one.h's short loops over its vectors unrolled whatever their bodies' size, so
  * that its arrays of vectors stay in registers */
 #if defined(__clang__)
 #define WRC_UNROLLED _Pragma("clang loop unroll(full)")
@@ -35,9 +35,6 @@
 #define ROWS_FN WRC_CAT(NAME, _row_constants)
 #define SLIP_FN WRC_CAT(NAME, _slip_k)
 #define ONE_FN WRC_CAT(NAME, _one)
-#define ONE_ROWS_FN WRC_CAT(NAME, _one_rows)
-#define ONE_SUMS_FN WRC_CAT(NAME, _one_sums_fn)
-#define ONE_GROUP_FN WRC_CAT(NAME, _one_group)
 /* the diagnostic build's count: the lanes a vector's VRATIO_SQRT divided */
 #ifdef VHALF_LO
 #define WRC_DIVIDED_LANES(bits) \
@@ -208,172 +205,46 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
     SUMS_FN(L, l0, live, U, sfx, sfy, sfy2, nslip, rows, quads, area);
 }
 
-/* A vector of one contact's rows: its constants, Sum S_j and slip count. */
-typedef struct {
-    V dxcx, dxcy, dxcsay, rb, rb2, sfy2, nslip;
-} WRC_CAT(NAME, _one_vec);
 /* the rows' sums of a call of one contact, lane by lane: fx, fy, mz, adhered area, area */
 typedef REAL WRC_CAT(NAME, _one_sums)[5][3 * VW];
-
-/* Pass 1 for vectors u0..u0+U-1 of contact p's rows (rows u VW ..), lane by lane the
- * operations of PASS1_ROWS (the lanes past the rows read the tables' zero padding: h = 0,
- * no slip). */
-static inline __attribute__((always_inline)) void
-ONE_ROWS_FN(const wrc_config *cfg, const wrc_prepared *p, int u0, int U,
-            WRC_CAT(NAME, _one_vec) * m)
-{
-    const int parabolic = cfg->bound == WRC_BOUND_PARABOLIC;
-    const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
-    const REAL *rowbt = LANE_TABLES(cfg->tables)->rowb[parabolic];
-    const V a = VSET1((REAL)p->a), b = VSET1((REAL)p->b), cx = VSET1((REAL)p->cx);
-    const V cy = VSET1((REAL)p->cy), cs = VSET1((REAL)p->cs);
-    const V scale = VSET1((REAL)p->traction_scale), tim = VSET1((REAL)2 / (REAL)cfg->grid_x);
-    WRC_UNROLLED
-    for (int u = 0; u < U; u++) {
-        const int r = (u0 + u) * VW;
-        V y = VMUL(b, VLOADU(ybt + r)), ay = VMUL(a, VLOADU(sqt + r));
-        V dx = VMUL(ay, tim), rb = VMUL(scale, VLOADU(rowbt + r));
-        m[u].dxcx = VMUL(dx, VSUB(cx, VMUL(cs, y)));
-        m[u].dxcy = VMUL(dx, cy);
-        m[u].dxcsay = VMUL(VMUL(dx, cs), ay);
-        m[u].rb = rb;
-        m[u].rb2 = VMUL(rb, rb);
-        m[u].sfy2 = m[u].nslip = VSET1(0);
-    }
-}
-
-/* The rows' sums of ONE_GROUP_FN's vectors to o, the operations of SUMS_FN (y, a(y) and
- * dA formed again as pass 1 forms them). */
-static inline __attribute__((always_inline)) void
-ONE_SUMS_FN(const wrc_config *cfg, const wrc_prepared *p, int u0, int U, const V *sfx,
-            const V *sfy, const WRC_CAT(NAME, _one_vec) * m, int all_slip,
-            WRC_CAT(NAME, _one_sums) o)
-{
-    const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
-    const REAL two_inv_m0 = (REAL)2 / (REAL)cfg->grid_x;
-    const V a = VSET1((REAL)p->a), b = VSET1((REAL)p->b), tim = VSET1(two_inv_m0);
-    const V bdy = VSET1((REAL)p->b * ((REAL)2 / (REAL)cfg->grid_y)), m0v = VSET1((REAL)cfg->grid_x);
-    WRC_UNROLLED
-    for (int u = 0; u < U; u++) {
-        const int r = (u0 + u) * VW;
-        V y = VMUL(b, VLOADU(ybt + r)), ay = VMUL(a, VLOADU(sqt + r));
-        V dA = VMUL(VMUL(ay, tim), bdy);
-        V nslip = VADD(m[u].nslip, VSET1((REAL)all_slip)); /* exact: small integers */
-        V sxp = VSUB(VMUL(VSET1(two_inv_m0), m[u].sfy2), sfy[u]); /* sum of xr_j p_y,j */
-        VSTOREU(o[0] + r, VMUL(sfx[u], dA));
-        VSTOREU(o[1] + r, VMUL(sfy[u], dA));
-        VSTOREU(o[2] + r, VMUL(VSUB(VMUL(ay, sxp), VMUL(y, sfx[u])), dA));
-        VSTOREU(o[3] + r, VMUL(VSUB(m0v, nslip), dA));
-        VSTOREU(o[4] + r, VMUL(m0v, dA));
-    }
-}
-
-/* Vectors u0..u0+U-1 (U <= 2, a constant at each call) of a call of one contact with no
- * row of f = 0, in one cell loop: pass 1 without the lane arrays, the rows' sums to o.
- * Lane by lane the operations of GROUP_FN, so the bits are the general path's. `last`:
- * the lanes of vector u0+U-1 that hold rows (its lanes past them never slip; its k there
- * is left unspecified, never summed). */
-static inline __attribute__((always_inline)) void
-ONE_GROUP_FN(const wrc_config *cfg, const wrc_prepared *p, int u0, const int U, int last,
-             WRC_CAT(NAME, _one_sums) o)
-{
-    const int m0 = cfg->grid_x, parabolic = cfg->bound == WRC_BOUND_PARABOLIC;
-    const REAL *xct = LANE_TABLES(cfg->tables)->xc;
-    const REAL *cbt = LANE_TABLES(cfg->tables)->cb[parabolic];
-    const REAL *cb2t = LANE_TABLES(cfg->tables)->cb2[parabolic];
-    WRC_CAT(NAME, _one_vec) mem[2], *m = mem;
-    V px[2], py[2], sfx[2], sfy[2];
-    const V zero = VSET1(0), one = VSET1(1);
-    int all_slip = 0; /* cells at which every row slips */
-    ONE_ROWS_FN(cfg, p, u0, U, m);
-    WRC_UNROLLED
-    for (int u = 0; u < U; u++)
-        px[u] = py[u] = sfx[u] = sfy[u] = zero;
-    for (int j = 0; j < m0 - 1; j++) {
-        const V xc = VSET1(xct[j]), cb2 = VSET1(cb2t[j]);
-        V hx[2], hy[2], m2[2], slip[2];
-        V any = zero;
-        WRC_UNROLLED
-        for (int u = 0; u < U; u++) {
-            hx[u] = VSUB(px[u], m[u].dxcx);
-            hy[u] = VSUB(py[u], VFMADD(m[u].dxcsay, xc, m[u].dxcy));
-            m2[u] = VFMADD(hx[u], hx[u], VMUL(hy[u], hy[u]));
-            slip[u] = VGT(m2[u], VMUL(m[u].rb2, cb2));
-            any = VOR(any, slip[u]);
-        }
-        if (VANY(any)) {
-            const V cb = VSET1(cbt[j]);
-            int every = 1;
-            WRC_UNROLLED
-            for (int u = 0; u < U; u++)
-                every &= VANY(slip[u]) == (u < U - 1 ? (1 << VW) - 1 : last);
-            if (every) { /* every row slips: no blend, no mask, the count one integer */
-                WRC_UNROLLED
-                for (int u = 0; u < U; u++) {
-                    const int bits = u < U - 1 ? (1 << VW) - 1 : last;
-                    V k = VRATIO_SQRT(VMUL(m[u].rb, cb), m2[u], bits);
-                    (void)bits; /* the generic kernel's VRATIO_SQRT divides every lane */
-#ifdef WRC_COUNT_DIVIDER
-                    wrc__divider_lanes += WRC_DIVIDED_LANES(bits);
+#define ONE_SUMS WRC_CAT(NAME, _one_sums)
+typedef V VT;
+/* divider lanes of a vector's VRATIO_SQRT (the diagnostic build's count) */
+#define V_DIVIDED(bits) WRC_DIVIDED_LANES(bits)
+#define HV_DIVIDED(bits) HVW
+#define OPFX V
+#define OSFX _v
+#include "fast_one.h"
+#if HVW < VW
+#define OPFX HV
+#define OSFX _hv
+#include "fast_one.h"
 #endif
-                    px[u] = VMUL(k, hx[u]);
-                    py[u] = VMUL(k, hy[u]);
-                }
-                all_slip++;
-            } else {
-                WRC_UNROLLED
-                for (int u = 0; u < U; u++) {
-                    V k = SLIP_FN((const REAL *)&m[u].rb, cb, m2[u], slip[u], 0);
-                    px[u] = VMUL(k, hx[u]);
-                    py[u] = VMUL(k, hy[u]);
-                    m[u].nslip = VADD(m[u].nslip, VAND(slip[u], one));
-                }
-            }
-        } else {
-            WRC_UNROLLED
-            for (int u = 0; u < U; u++) {
-                px[u] = hx[u];
-                py[u] = hy[u];
-            }
-        }
-        WRC_UNROLLED
-        for (int u = 0; u < U; u++) {
-            sfx[u] = VADD(sfx[u], px[u]);
-            sfy[u] = VADD(sfy[u], py[u]);
-            m[u].sfy2 = VADD(m[u].sfy2, sfy[u]);
-        }
-    }
-    /* the trailing edge: no traction, slipping where h != 0 */
-    const V xc = VSET1(xct[m0 - 1]);
-    WRC_UNROLLED
-    for (int u = 0; u < U; u++) {
-        V hx = VSUB(px[u], m[u].dxcx);
-        V hy = VSUB(py[u], VFMADD(m[u].dxcsay, xc, m[u].dxcy));
-        V m2 = VFMADD(hx, hx, VMUL(hy, hy));
-        m[u].nslip = VADD(m[u].nslip, VAND(VGT(m2, zero), one));
-    }
-    ONE_SUMS_FN(cfg, p, u0, U, sfx, sfy, m, all_slip, o);
-}
 
 /* A call of one contact whose rows fit in U <= 3 vectors (no row with f = 0): its groups
- * (2 vectors, then the third alone) with pass 1 in registers, no lane arrays and no
- * padding copies, the rows' sums in row order straight to the result, as
- * wrc__finish_rows() sums them. (All 3 vectors in one cell loop, their constants
- * reloaded from memory at each cell so that px, py and the sums fit in the 16 registers,
- * measured 2.5 % slower in double on Zen 1: a 256-bit load is two there.) */
+ * (2 vectors, then the third alone: as a vector of half the width where its rows fit
+ * in one, `half`) with pass 1 in registers, no lane arrays and no padding copies, the
+ * rows' sums in row order straight to the result, as wrc__finish_rows() sums them.
+ * (All 3 vectors in one cell loop, their constants reloaded from memory at each cell so
+ * that px, py and the sums fit in the 16 registers, measured 2.5 % slower in double on
+ * Zen 1: a 256-bit load is two there.) */
 static inline __attribute__((always_inline)) void
-ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int U)
+ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int U,
+       const int half)
 {
-    /* the last vector's lanes that hold rows: a(y) / a > 0 (0 in the tables' padding) */
-    const int last = VANY(VGT(VLOADU(LANE_TABLES(cfg->tables)->sq + (U - 1) * VW), VSET1(0)));
-    WRC_CAT(NAME, _one_sums) o;
-    if (U == 1)
-        ONE_GROUP_FN(cfg, p, 0, 1, last, o);
-    else {
-        ONE_GROUP_FN(cfg, p, 0, 2, U == 2 ? last : (1 << VW) - 1, o);
-        if (U == 3)
-            ONE_GROUP_FN(cfg, p, 2, 1, last, o);
-    }
+    const REAL *sqt = LANE_TABLES(cfg->tables)->sq; /* a(y) / a > 0; 0 in the padding */
+    const int full = (1 << VW) - 1, nv = half ? U - 1 : U; /* vectors of the full width */
+    /* the lanes of the last full-width vector that hold rows */
+    const int last = half ? full : VANY(VGT(VLOADU(sqt + (U - 1) * VW), VSET1(0)));
+    ONE_SUMS o;
+    WRC_CAT(NAME, _one_group_v)(cfg, p, 0, nv > 1 ? 2 : 1, nv < 3 ? last : full, o);
+    if (nv == 3)
+        WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, o);
+#if HVW < VW
+    if (half)
+        WRC_CAT(NAME, _one_group_hv)(cfg, p, nv * VW, 1,
+                                     HVANY(HVGT(HVLOADU(sqt + nv * VW), HVSET1(0))), o);
+#endif
     REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
     for (int r = 0; r < cfg->grid_y; r++) {
         fx += o[0][r];
@@ -386,17 +257,21 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
                     area > 0 ? (double)(adhered / area) : 0.0);
 }
 
-/* ONE_FN for 1, 2 and 3 vectors, each a function of its own (its registers allocated
- * apart from the general path's) */
-#define ONE_INSTANCE(u)                                                                  \
-    static __attribute__((noinline)) void WRC_CAT(NAME, _one##u)(                         \
+/* ONE_FN for 1, 2 and 3 vectors (3h: the third at half the width), each a function of
+ * its own (its registers allocated apart from the general path's) */
+#define ONE_INSTANCE(name, u, half)                                                      \
+    static __attribute__((noinline)) void WRC_CAT(NAME, name)(                            \
         const wrc_config *cfg, const wrc_prepared *p, wrc_result *out)                    \
     {                                                                                    \
-        ONE_FN(cfg, p, out, u);                                                          \
+        ONE_FN(cfg, p, out, u, half);                                                    \
     }
-ONE_INSTANCE(1)
-ONE_INSTANCE(2)
-ONE_INSTANCE(3)
+ONE_INSTANCE(_one1, 1, 0)
+ONE_INSTANCE(_one2, 2, 0)
+ONE_INSTANCE(_one3, 3, 0)
+#if HVW < VW
+ONE_INSTANCE(_one2h, 2, 1)
+ONE_INSTANCE(_one3h, 3, 1)
+#endif
 #undef ONE_INSTANCE
 
 /* Pass 1's rows r0..r1-1 of contact p into lanes o + r, in vectors of P##T (V or HV:
@@ -419,8 +294,6 @@ ONE_INSTANCE(3)
             P##STOREU(dA + ((o) + r), P##MUL(dx, bdy_));                                   \
         }                                                                                \
     } while (0)
-typedef V VT;
-
 /* Pass 1: the rows' constants of rows first..end-1 into the lane arrays, contact by
  * contact, a vector of rows at a time from the handle's row tables: of VW rows, or of
  * HVW where a contact's rows then fill the vectors better (10 rows: 5 vectors of 2
@@ -564,12 +437,23 @@ WRC_CAT(NAME, _contacts_lanes)(const wrc_config *cfg, const wrc_prepared *prep, 
 void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, size_t count,
                               wrc_result *results, void *scratch)
 {
-    const size_t n0 = (size_t)cfg->grid_y;
-    if (count != 1 || n0 > 3 * VW || prep->traction_scale == 0 || (REAL)prep->traction_scale == 0)
+    const size_t n0 = (size_t)cfg->grid_y, u = (n0 + VW - 1) / VW; /* vectors of rows */
+    if (count != 1 || u > 3 || prep->traction_scale == 0 || (REAL)prep->traction_scale == 0) {
         WRC_CAT(NAME, _contacts_lanes)(cfg, prep, count, results, scratch);
-    else if (n0 <= VW)
+        return;
+    }
+#if HVW < VW
+    if (u > 1 && n0 - (u - 1) * VW <= HVW) { /* the last vector's rows fit in half of one */
+        if (u == 2)
+            WRC_CAT(NAME, _one2h)(cfg, prep, results);
+        else
+            WRC_CAT(NAME, _one3h)(cfg, prep, results);
+        return;
+    }
+#endif
+    if (u == 1)
         WRC_CAT(NAME, _one1)(cfg, prep, results);
-    else if (n0 <= 2 * VW)
+    else if (u == 2)
         WRC_CAT(NAME, _one2)(cfg, prep, results);
     else
         WRC_CAT(NAME, _one3)(cfg, prep, results);
@@ -580,10 +464,10 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
 #undef PASS1_ROWS
 #undef SLIP_FN
 #undef ONE_FN
+#undef ONE_SUMS
+#undef V_DIVIDED
+#undef HV_DIVIDED
 #undef WRC_UNROLLED
-#undef ONE_ROWS_FN
-#undef ONE_SUMS_FN
-#undef ONE_GROUP_FN
 #undef LANE_TABLES
 #undef WRC_DIVIDED_LANES
 #undef GROUP_FN

@@ -2,9 +2,11 @@
 /* A thin vector layer for the fast kernels: one set of names, mapped per instruction set
  * and precision before fast_kernel.h is included. Define WRC_SIMD_AVX2 or WRC_SIMD_SSE2
  * (or neither, for scalar lanes), and WRC_SIMD_FLOAT for single precision.
- * HVT, HVW, HVSET1, HVLOADU, HVSTOREU, HVMUL, HVSUB: the same at half the width where the
+ * HVT, HVW and HV followed by the names above: the same at half the width where the
  * instruction set has one (AVX2: 128 bits; else the full width), for pass 1, whose
- * stores of a contact's last vector past its rows are then fewer.
+ * stores of a contact's last vector past its rows are then fewer, and for the last rows
+ * of a call of one contact (a 128-bit operation is half a 256-bit one's micro-ops on
+ * Zen 1). HVRATIO_SQRT divides every lane.
  * VSTORE_QUADS(q, a, b, c, d) transposes: row l's a, b, c, d to q[4 l .. 4 l + 3].
  * VRATIO_SQRT(b, m, bits) is b / sqrt(m) on the lanes that `bits` (VANY's) names, formed
  * as (b / m) sqrt(m): the division and the square root both wait only on m, so on a row's
@@ -39,6 +41,14 @@ typedef __m128 HVT;
 #define HVSTOREU(p, v) _mm_storeu_ps(p, v)
 #define HVMUL(a, b) _mm_mul_ps(a, b)
 #define HVSUB(a, b) _mm_sub_ps(a, b)
+#define HVADD(a, b) _mm_add_ps(a, b)
+#define HVFMADD(a, b, c) _mm_fmadd_ps(a, b, c)
+#define HVGT(a, b) _mm_cmp_ps(a, b, _CMP_GT_OQ)
+#define HVOR(a, b) _mm_or_ps(a, b)
+#define HVAND(a, b) _mm_and_ps(a, b)
+#define HVBLEND(a, b, mask) _mm_blendv_ps(a, b, mask)
+#define HVANY(mask) _mm_movemask_ps(mask)
+#define HVRATIO_SQRT(b, m, bits) VRATIO128_(b, m)
 /* b / sqrt(m) where `bits` (VANY of the lanes wanted) has any: on the 128-bit half that
  * holds them only, when the other has none (Zen 1 runs a 256-bit sqrt or division as two
  * halves); the other half's lanes are left unspecified. */
@@ -88,6 +98,14 @@ typedef __m128d HVT;
 #define HVSTOREU(p, v) _mm_storeu_pd(p, v)
 #define HVMUL(a, b) _mm_mul_pd(a, b)
 #define HVSUB(a, b) _mm_sub_pd(a, b)
+#define HVADD(a, b) _mm_add_pd(a, b)
+#define HVFMADD(a, b, c) _mm_fmadd_pd(a, b, c)
+#define HVGT(a, b) _mm_cmp_pd(a, b, _CMP_GT_OQ)
+#define HVOR(a, b) _mm_or_pd(a, b)
+#define HVAND(a, b) _mm_and_pd(a, b)
+#define HVBLEND(a, b, mask) _mm_blendv_pd(a, b, mask)
+#define HVANY(mask) _mm_movemask_pd(mask)
+#define HVRATIO_SQRT(b, m, bits) VRATIO128_(b, m)
 #define VHALF_LO 0x3
 #define VRATIO128_(b, m) _mm_mul_pd(_mm_div_pd(b, m), _mm_sqrt_pd(m))
 #define VRATIO_SQRT(b, m, bits)                                                          \
@@ -194,4 +212,12 @@ typedef V HVT;
 #define HVSTOREU(p, v) VSTOREU(p, v)
 #define HVMUL(a, b) VMUL(a, b)
 #define HVSUB(a, b) VSUB(a, b)
+#define HVADD(a, b) VADD(a, b)
+#define HVFMADD(a, b, c) VFMADD(a, b, c)
+#define HVGT(a, b) VGT(a, b)
+#define HVOR(a, b) VOR(a, b)
+#define HVAND(a, b) VAND(a, b)
+#define HVBLEND(a, b, mask) VBLEND(a, b, mask)
+#define HVANY(mask) VANY(mask)
+#define HVRATIO_SQRT(b, m, bits) VRATIO_SQRT(b, m, bits)
 #endif
