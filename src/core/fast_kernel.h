@@ -50,7 +50,7 @@
 
 typedef struct {
     REAL *dxcx, *dxcy, *dxcsay, *rb, *ay, *y, *dA;
-    REAL m0, two_inv_m0; /* grid_x and 2 / grid_x, formed once a call, not once a group */
+    REAL m0, two_inv_m0; /* grid_x and 2 / grid_x (the tables'), once a call, not once a group */
 } WRC_CAT(NAME, _lanes);
 
 /* A group's rows' sums, formed in vectors from its accumulators: to the chunk's quads
@@ -307,7 +307,7 @@ static int ROWS_FN(const wrc_config *cfg, const wrc_prepared *prep, size_t first
     const size_t n0 = (size_t)cfg->grid_y;
     const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
     const REAL *rowbt = LANE_TABLES(cfg->tables)->rowb[cfg->bound == WRC_BOUND_PARABOLIC];
-    const REAL two_inv_m0 = L->two_inv_m0, two_inv_n0 = (REAL)2 / (REAL)n0;
+    const REAL two_inv_m0 = L->two_inv_m0, two_inv_n0 = LANE_TABLES(cfg->tables)->two_inv_n0;
     /* lanes written for a whole contact: ceil(n0 / width) width */
     const size_t wide = VW, narrow = HVW;
     const int half = (n0 + narrow - 1) / narrow * narrow < (n0 + wide - 1) / wide * wide;
@@ -347,7 +347,7 @@ WRC_CAT(NAME, _run)(const wrc_config *cfg, const wrc_prepared *prep, size_t firs
                                S + 5 * stride,
                                S + 6 * stride,
                                (REAL)cfg->grid_x,
-                               (REAL)2 / (REAL)cfg->grid_x};
+                               LANE_TABLES(cfg->tables)->two_inv_m0};
     const int zero_row = ROWS_FN(cfg, prep, first, end, &L);
     /* the lanes of a last partial vector past the rows: zero (finite, h = 0 never slips,
      * no area), one vector store an array */

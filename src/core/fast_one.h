@@ -27,7 +27,7 @@ O_ROWS(const wrc_config *cfg, const wrc_prepared *p, int r0, int U, O_VEC *m)
     const REAL *rowbt = LANE_TABLES(cfg->tables)->rowb[parabolic];
     const OT a = OP(SET1)((REAL)p->a), b = OP(SET1)((REAL)p->b), cx = OP(SET1)((REAL)p->cx);
     const OT cy = OP(SET1)((REAL)p->cy), cs = OP(SET1)((REAL)p->cs);
-    const OT scale = OP(SET1)((REAL)p->traction_scale), tim = OP(SET1)((REAL)2 / (REAL)cfg->grid_x);
+    const OT scale = OP(SET1)((REAL)p->traction_scale), tim = OP(SET1)(LANE_TABLES(cfg->tables)->two_inv_m0);
     WRC_UNROLLED
     for (int u = 0; u < U; u++) {
         const int r = r0 + u * OW;
@@ -49,9 +49,9 @@ O_SUMS(const wrc_config *cfg, const wrc_prepared *p, int r0, int U, const OT *sf
        const OT *sfy, const O_VEC *m, int all_slip, ONE_SUMS o)
 {
     const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
-    const REAL two_inv_m0 = (REAL)2 / (REAL)cfg->grid_x;
+    const REAL two_inv_m0 = LANE_TABLES(cfg->tables)->two_inv_m0;
     const OT a = OP(SET1)((REAL)p->a), b = OP(SET1)((REAL)p->b), tim = OP(SET1)(two_inv_m0);
-    const OT bdy = OP(SET1)((REAL)p->b * ((REAL)2 / (REAL)cfg->grid_y)), m0v = OP(SET1)((REAL)cfg->grid_x);
+    const OT bdy = OP(SET1)((REAL)p->b * LANE_TABLES(cfg->tables)->two_inv_n0), m0v = OP(SET1)((REAL)cfg->grid_x);
     WRC_UNROLLED
     for (int u = 0; u < U; u++) {
         const int r = r0 + u * OW;

@@ -80,7 +80,11 @@ typedef struct wrc_tables {
     /* The same in each kernel's precision, for vector loads: the row tables padded by
      * WRC_LANE_PAD entries (a vector may read past the last row), cb2 = cb^2 and rowb the
      * bound's row factor ([elliptic] sq, [parabolic] rs). */
-#define WRC_LANE_TABLES(T) struct { T *xr, *xc, *cb[2], *cb2[2], *yb, *sq, *rowb[2]; }
+#define WRC_LANE_TABLES(T)                                                               \
+    struct {                                                                             \
+        T *xr, *xc, *cb[2], *cb2[2], *yb, *sq, *rowb[2];                                 \
+        T two_inv_m0, two_inv_n0; /* 2 / m0 and 2 / n0 in T: no division a call */       \
+    }
     WRC_LANE_TABLES(double) lanes_double;
     WRC_LANE_TABLES(float) lanes_float;
 #undef WRC_LANE_TABLES

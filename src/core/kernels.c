@@ -97,6 +97,7 @@ const char *wrc__kernel_name(wrc_kernel k)
         (lt).xr = p_, (lt).xc = p_ + (m0), (lt).cb[0] = p_ + 2 * (m0);          \
         (lt).cb[1] = p_ + 3 * (m0), (lt).cb2[0] = p_ + 4 * (m0);                \
         (lt).cb2[1] = p_ + 5 * (m0);                                            \
+        (lt).two_inv_m0 = (T)2 / (T)(m0), (lt).two_inv_n0 = (T)2 / (T)(n0);     \
         (lt).yb = p_ + 6 * (m0), (lt).sq = (lt).yb + rows_;                     \
         (lt).rowb[WRC_BOUND_ELLIPTIC] = (lt).sq;                                \
         (lt).rowb[WRC_BOUND_PARABOLIC] = (lt).sq + rows_;                       \
