@@ -16,9 +16,8 @@ typedef struct {
     OT dxcx, dxcy, dxcsay, rb, rb2, sfy2, nslip;
 } O_VEC;
 
-/* Pass 1 for U vectors of contact p's rows from row r0, lane by lane the
- * operations of PASS1_ROWS (the lanes past the rows read the tables' zero padding: h = 0,
- * no slip). */
+/* Pass 1 for U vectors of contact p's rows from row r0, lane by lane the operations of
+ * PASS1_ROWS (the lanes past the rows read the tables' zero padding: h = 0, no slip). */
 static inline __attribute__((always_inline)) void
 O_ROWS(const wrc_config *cfg, const wrc_prepared *p, int r0, int U, O_VEC *m)
 {
@@ -27,7 +26,8 @@ O_ROWS(const wrc_config *cfg, const wrc_prepared *p, int r0, int U, O_VEC *m)
     const REAL *rowbt = LANE_TABLES(cfg->tables)->rowb[parabolic];
     const OT a = OP(SET1)((REAL)p->a), b = OP(SET1)((REAL)p->b), cx = OP(SET1)((REAL)p->cx);
     const OT cy = OP(SET1)((REAL)p->cy), cs = OP(SET1)((REAL)p->cs);
-    const OT scale = OP(SET1)((REAL)p->traction_scale), tim = OP(SET1)(LANE_TABLES(cfg->tables)->two_inv_m0);
+    const OT scale = OP(SET1)((REAL)p->traction_scale);
+    const OT tim = OP(SET1)(LANE_TABLES(cfg->tables)->two_inv_m0);
     WRC_UNROLLED
     for (int u = 0; u < U; u++) {
         const int r = r0 + u * OW;
@@ -51,7 +51,8 @@ O_SUMS(const wrc_config *cfg, const wrc_prepared *p, int r0, int U, const OT *sf
     const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
     const REAL two_inv_m0 = LANE_TABLES(cfg->tables)->two_inv_m0;
     const OT a = OP(SET1)((REAL)p->a), b = OP(SET1)((REAL)p->b), tim = OP(SET1)(two_inv_m0);
-    const OT bdy = OP(SET1)((REAL)p->b * LANE_TABLES(cfg->tables)->two_inv_n0), m0v = OP(SET1)((REAL)cfg->grid_x);
+    const OT bdy = OP(SET1)((REAL)p->b * LANE_TABLES(cfg->tables)->two_inv_n0);
+    const OT m0v = OP(SET1)((REAL)cfg->grid_x);
     WRC_UNROLLED
     for (int u = 0; u < U; u++) {
         const int r = r0 + u * OW;
@@ -87,7 +88,9 @@ static inline __attribute__((always_inline)) OT O_SLIP(OT rb, OT cb, OT m2, OT s
  * no row of f = 0, in one cell loop: pass 1 without the lane arrays, the rows' sums to o.
  * Lane by lane the operations of GROUP_FN, so the bits are the general path's. `last`:
  * the lanes of the last vector that hold rows (its lanes past them never slip; its k
- * there is left unspecified, never summed). */
+ * there is left unspecified, never summed). One function of about 85 lines, as GROUP_FN:
+ * the cell loop and its accumulators, which must stay in registers from the first cell
+ * to the last. */
 static inline __attribute__((always_inline)) void
 O_GROUP(const wrc_config *cfg, const wrc_prepared *p, int r0, const int U, int last,
         ONE_SUMS o)
