@@ -15,7 +15,9 @@
  * - the spin moment is summed as a(y) sum(xr p_y) - y sum(p_x).
  * A first pass writes each row's constants into lane arrays (vectorised along the rows
  * of a contact); the second walks the cells with one row per lane. Lanes share nothing,
- * so a row's result does not depend on which lanes or threads its neighbours got. */
+ * so a row's result does not depend on which lanes or threads its neighbours got. A call
+ * of one contact whose rows fit in 3 vectors skips the lane arrays (ONE_FN, fast_one.h):
+ * the same operations lane by lane, so the same bits. */
 
 #include <string.h>
 
