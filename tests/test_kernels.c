@@ -79,8 +79,9 @@ static void fast_kernels_match_the_reference(void **state)
 }
 
 /* The kernel's whole contacts (batch.c) against its rows followed by wrc__finish_rows()
- * (the openmp backend's rows strategy): the same bits, as the openmp backend promises;
- * and rows split at any row (a thread's share starts mid-contact) give each row's bits. */
+ * (the openmp backend's rows strategy): the same bits, as the openmp backend promises,
+ * for a batch and for each contact alone; and rows split at any row (a thread's share
+ * starts mid-contact) give each row's bits. */
 static void whole_contacts_match_rows_bit_for_bit(void **state)
 {
     (void)state;
@@ -96,7 +97,10 @@ static void whole_contacts_match_rows_bit_for_bit(void **state)
         c[k].load = rng_uniform(&rng, 5e3, 1.2e5);
         c[k].friction = k == 7 ? 0 : rng_uniform(&rng, 0.1, 0.5); /* a zero bound too */
     }
-    static const int shapes[][2] = {{10, 10}, {3, 1}, {7, 5}, {12, 19}};
+    /* rows: 10, 1, 5, 19, 8, 12 (with AVX2 a call of one contact then runs 2 vectors +
+     * a half one, 1, 1 + half, the general path, 2 and 2 + 1 in double; 1 + half, 1, 1,
+     * 2 + half, 1 and 1 + half in float) */
+    static const int shapes[][2] = {{10, 10}, {3, 1}, {7, 5}, {12, 19}, {6, 8}, {9, 12}};
     static const wrc_kernel kernels[] = {WRC_KERNEL_GENERIC, WRC_KERNEL_AVX2};
     int ran = 0;
     for (int p = 0; p < 2; p++)
@@ -127,6 +131,14 @@ static void whole_contacts_match_rows_bit_for_bit(void **state)
                 for (int k = 0; k < N; k++)
                     wrc__finish_rows(&cfg, &prep[k], &ws.rows[(size_t)k * n0], (int)n0, &by_rows[k]);
                 assert_memory_equal(whole, by_rows, sizeof whole);
+                /* a call of one contact (fast_kernel.h's ONE_FN where its rows fit in 3
+                 * vectors: here 1, 2 and 3 of them, as the shapes and kernels give; the
+                 * general path for the rest and for f = 0): the same bits */
+                for (int k = 0; k < N; k++) {
+                    wrc_result one;
+                    fn(&cfg, &prep[k], 1, &one, ws.scratch);
+                    assert_memory_equal(&one, &by_rows[k], sizeof one);
+                }
                 /* three shares split mid-contact, as threads take them */
                 wrc_row_sum *split = malloc(total * sizeof *split);
                 assert_non_null(split);
@@ -146,7 +158,7 @@ static void whole_contacts_match_rows_bit_for_bit(void **state)
 /* The diagnostic build: the kernel's own count of divider lanes equals the count replayed
  * from the reference kernel's slip map (a vector of VW rows, with AVX2 each 128-bit half,
  * takes its lanes at a cell, the trailing edge column excepted, where any of its rows
- * slips). */
+ * slips), for the batch and for each contact alone. */
 static void kernel_counts_its_divider_lanes(void **state)
 {
     (void)state;
@@ -189,6 +201,20 @@ static void kernel_counts_its_divider_lanes(void **state)
                       wrc__divider_lanes, want);
         assert_true(want > 0);
         assert_true(wrc__divider_lanes == want);
+        /* each contact alone (a call of one contact: its own vectors from its row 0) */
+        for (size_t k = 0; k < N; k++) {
+            unsigned long long want1 = 0;
+            for (size_t l = 0; l < G; l += vw)
+                for (size_t j = 0; j + 1 < G; j++) {
+                    int any = 0;
+                    for (size_t row = l; row < l + vw && row < G; row++)
+                        any |= slip[(k * G + row) * G + j];
+                    want1 += any ? vw : 0;
+                }
+            wrc__divider_lanes = 0;
+            assert_int_equal(wrc_solve(s, &c[k], 1, r, NULL), WRC_OK);
+            assert_true(wrc__divider_lanes == want1);
+        }
         wrc_solver_destroy(s);
     }
 }

@@ -15,16 +15,28 @@
  * - the spin moment is summed as a(y) sum(xr p_y) - y sum(p_x).
  * A first pass writes each row's constants into lane arrays (vectorised along the rows
  * of a contact); the second walks the cells with one row per lane. Lanes share nothing,
- * so a row's result does not depend on which lanes or threads its neighbours got. */
+ * so a row's result does not depend on which lanes or threads its neighbours got. A call
+ * of one contact whose rows fit in 3 vectors skips the lane arrays (ONE_FN, fast_one.h):
+ * the same operations lane by lane, so the same bits. */
 
 #include <string.h>
 
+/* fast_one.h's short loops over its vectors unrolled whatever their bodies' size, so
+ * that its arrays of vectors stay in registers */
+#if defined(__clang__)
+#define WRC_UNROLLED _Pragma("clang loop unroll(full)")
+#elif defined(__GNUC__)
+#define WRC_UNROLLED _Pragma("GCC unroll 4")
+#else
+#define WRC_UNROLLED
+#endif
 #define WRC_CAT_(a, b) a##b
 #define WRC_CAT(a, b) WRC_CAT_(a, b)
 #define GROUP_FN WRC_CAT(NAME, _group)
 #define SUMS_FN WRC_CAT(NAME, _group_sums)
 #define ROWS_FN WRC_CAT(NAME, _row_constants)
 #define SLIP_FN WRC_CAT(NAME, _slip_k)
+#define ONE_FN WRC_CAT(NAME, _one)
 /* the diagnostic build's count: the lanes a vector's VRATIO_SQRT divided */
 #ifdef VHALF_LO
 #define WRC_DIVIDED_LANES(bits) \
@@ -40,7 +52,7 @@
 
 typedef struct {
     REAL *dxcx, *dxcy, *dxcsay, *rb, *ay, *y, *dA;
-    REAL m0, two_inv_m0; /* grid_x and 2 / grid_x, formed once a call, not once a group */
+    REAL m0, two_inv_m0; /* grid_x and 2 / grid_x (the tables'), once a call, not once a group */
 } WRC_CAT(NAME, _lanes);
 
 /* A group's rows' sums, formed in vectors from its accumulators: to the chunk's quads
@@ -195,6 +207,75 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
     SUMS_FN(L, l0, live, U, sfx, sfy, sfy2, nslip, rows, quads, area);
 }
 
+/* the rows' sums of a call of one contact, lane by lane: fx, fy, mz, adhered area, area */
+typedef REAL WRC_CAT(NAME, _one_sums)[5][3 * VW];
+#define ONE_SUMS WRC_CAT(NAME, _one_sums)
+typedef V VT;
+/* divider lanes of a vector's VRATIO_SQRT (the diagnostic build's count) */
+#define V_DIVIDED(bits) WRC_DIVIDED_LANES(bits)
+#define HV_DIVIDED(bits) HVW
+#define OPFX V
+#define OSFX _v
+#include "fast_one.h"
+#if HVW < VW
+#define OPFX HV
+#define OSFX _hv
+#include "fast_one.h"
+#endif
+
+/* A call of one contact whose rows fit in U <= 3 vectors (no row with f = 0): its groups
+ * (2 vectors, then the third alone: as a vector of half the width where its rows fit
+ * in one, `half`) with pass 1 in registers, no lane arrays and no padding copies, the
+ * rows' sums in row order straight to the result, as wrc__finish_rows() sums them.
+ * (All 3 vectors in one cell loop, their constants reloaded from memory at each cell so
+ * that px, py and the sums fit in the 16 registers, measured 2.5 % slower in double on
+ * Zen 1: a 256-bit load is two there.) */
+static inline __attribute__((always_inline)) void
+ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int U,
+       const int half)
+{
+    const REAL *sqt = LANE_TABLES(cfg->tables)->sq; /* a(y) / a > 0; 0 in the padding */
+    const int full = (1 << VW) - 1, nv = half ? U - 1 : U; /* vectors of the full width */
+    /* the lanes of the last full-width vector that hold rows */
+    const int last = half ? full : VANY(VGT(VLOADU(sqt + (U - 1) * VW), VSET1(0)));
+    ONE_SUMS o;
+    WRC_CAT(NAME, _one_group_v)(cfg, p, 0, nv > 1 ? 2 : 1, nv < 3 ? last : full, o);
+    if (nv == 3)
+        WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, o);
+#if HVW < VW
+    if (half)
+        WRC_CAT(NAME, _one_group_hv)(cfg, p, nv * VW, 1,
+                                     HVANY(HVGT(HVLOADU(sqt + nv * VW), HVSET1(0))), o);
+#endif
+    REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
+    for (int r = 0; r < cfg->grid_y; r++) {
+        fx += o[0][r];
+        fy += o[1][r];
+        mz += o[2][r];
+        adhered += o[3][r];
+        area += o[4][r];
+    }
+    wrc__set_result(out, p, (double)fx, (double)fy, (double)mz,
+                    area > 0 ? (double)(adhered / area) : 0.0);
+}
+
+/* ONE_FN for 1, 2 and 3 vectors (3h: the third at half the width), each a function of
+ * its own (its registers allocated apart from the general path's) */
+#define ONE_INSTANCE(name, u, half)                                                      \
+    static __attribute__((noinline)) void WRC_CAT(NAME, name)(                            \
+        const wrc_config *cfg, const wrc_prepared *p, wrc_result *out)                    \
+    {                                                                                    \
+        ONE_FN(cfg, p, out, u, half);                                                    \
+    }
+ONE_INSTANCE(_one1, 1, 0)
+ONE_INSTANCE(_one2, 2, 0)
+ONE_INSTANCE(_one3, 3, 0)
+#if HVW < VW
+ONE_INSTANCE(_one2h, 2, 1)
+ONE_INSTANCE(_one3h, 3, 1)
+#endif
+#undef ONE_INSTANCE
+
 /* Pass 1's rows r0..r1-1 of contact p into lanes o + r, in vectors of P##T (V or HV:
  * the full width or half of it), the same operations lane by lane either way. */
 #define PASS1_ROWS(P, p, r0, r1, o)                                                      \
@@ -215,8 +296,6 @@ GROUP_FN(const wrc_config *cfg, const WRC_CAT(NAME, _lanes) * L, size_t l0, int 
             P##STOREU(dA + ((o) + r), P##MUL(dx, bdy_));                                   \
         }                                                                                \
     } while (0)
-typedef V VT;
-
 /* Pass 1: the rows' constants of rows first..end-1 into the lane arrays, contact by
  * contact, a vector of rows at a time from the handle's row tables: of VW rows, or of
  * HVW where a contact's rows then fill the vectors better (10 rows: 5 vectors of 2
@@ -230,7 +309,7 @@ static int ROWS_FN(const wrc_config *cfg, const wrc_prepared *prep, size_t first
     const size_t n0 = (size_t)cfg->grid_y;
     const REAL *ybt = LANE_TABLES(cfg->tables)->yb, *sqt = LANE_TABLES(cfg->tables)->sq;
     const REAL *rowbt = LANE_TABLES(cfg->tables)->rowb[cfg->bound == WRC_BOUND_PARABOLIC];
-    const REAL two_inv_m0 = L->two_inv_m0, two_inv_n0 = (REAL)2 / (REAL)n0;
+    const REAL two_inv_m0 = L->two_inv_m0, two_inv_n0 = LANE_TABLES(cfg->tables)->two_inv_n0;
     /* lanes written for a whole contact: ceil(n0 / width) width */
     const size_t wide = VW, narrow = HVW;
     const int half = (n0 + narrow - 1) / narrow * narrow < (n0 + wide - 1) / wide * wide;
@@ -270,7 +349,7 @@ WRC_CAT(NAME, _run)(const wrc_config *cfg, const wrc_prepared *prep, size_t firs
                                S + 5 * stride,
                                S + 6 * stride,
                                (REAL)cfg->grid_x,
-                               (REAL)2 / (REAL)cfg->grid_x};
+                               LANE_TABLES(cfg->tables)->two_inv_m0};
     const int zero_row = ROWS_FN(cfg, prep, first, end, &L);
     /* the lanes of a last partial vector past the rows: zero (finite, h = 0 never slips,
      * no area), one vector store an array */
@@ -312,8 +391,9 @@ void NAME(const wrc_config *cfg, const wrc_prepared *prep, size_t first, size_t 
  * by vector stores), and each contact's are summed in row order in REAL, the operations
  * of wrc__finish_rows() on the same values, so the bits are those of NAME() followed by
  * wrc__finish_rows() (the openmp backend's rows strategy). */
-void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, size_t count,
-                              wrc_result *results, void *scratch)
+static __attribute__((noinline)) void
+WRC_CAT(NAME, _contacts_lanes)(const wrc_config *cfg, const wrc_prepared *prep, size_t count,
+                               wrc_result *results, void *scratch)
 {
     const size_t n0 = (size_t)cfg->grid_y, len = count * n0, stride = len + WRC_LANE_PAD;
     REAL *S = scratch, *area = S + WRC_LANE_ARRAYS_ROWS * stride, *quads = area + stride;
@@ -353,10 +433,43 @@ void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, s
     }
 }
 
+/* Contacts 0..count-1 whole: a call of one contact whose rows fit in 3 vectors (and no
+ * zero bound) by ONE_FN, the rest through the lane arrays (NAME_contacts_lanes; a
+ * function of its own so that the test here leaves its code as it was). */
+void WRC_CAT(NAME, _contacts)(const wrc_config *cfg, const wrc_prepared *prep, size_t count,
+                              wrc_result *results, void *scratch)
+{
+    const size_t n0 = (size_t)cfg->grid_y, u = (n0 + VW - 1) / VW; /* vectors of rows */
+    if (count != 1 || u > 3 || prep->traction_scale == 0 || (REAL)prep->traction_scale == 0) {
+        WRC_CAT(NAME, _contacts_lanes)(cfg, prep, count, results, scratch);
+        return;
+    }
+#if HVW < VW
+    if (u > 1 && n0 - (u - 1) * VW <= HVW) { /* the last vector's rows fit in half of one */
+        if (u == 2)
+            WRC_CAT(NAME, _one2h)(cfg, prep, results);
+        else
+            WRC_CAT(NAME, _one3h)(cfg, prep, results);
+        return;
+    }
+#endif
+    if (u == 1)
+        WRC_CAT(NAME, _one1)(cfg, prep, results);
+    else if (u == 2)
+        WRC_CAT(NAME, _one2)(cfg, prep, results);
+    else
+        WRC_CAT(NAME, _one3)(cfg, prep, results);
+}
+
 #undef ROWS_FN
 #undef SET_RESULT_FN
 #undef PASS1_ROWS
 #undef SLIP_FN
+#undef ONE_FN
+#undef ONE_SUMS
+#undef V_DIVIDED
+#undef HV_DIVIDED
+#undef WRC_UNROLLED
 #undef LANE_TABLES
 #undef WRC_DIVIDED_LANES
 #undef GROUP_FN
