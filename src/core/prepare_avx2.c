@@ -14,6 +14,7 @@
 #include "internal.h"
 #include "kalker_lookup.h"
 #include "prepare_lanes.h"
+#include "prepare_scalar.h"
 
 /* The members are read as rows of 4 doubles and transposed: their offsets are fixed. */
 _Static_assert(offsetof(wrc_contact, load) == 0 && offsetof(wrc_contact, shear) == 24 &&
@@ -491,10 +492,9 @@ static int scalar_group(const wrc_config *cfg, const wrc_contact *c, int count, 
     int refused = 0;
     for (int j = 0; j < count; j++) {
         wrc_checked g;
-        if (!wrc__contact_checked(&c[j], &g))
+        if (j < prepared ? !wrc__check_prepare_one(cfg, &c[j], &p[j], cache)
+                         : !wrc__contact_verdict(&c[j], &g))
             refused |= 1 << j;
-        else if (j < prepared)
-            wrc__prepare_many(cfg, &c[j], &g, 1, &p[j], cache);
     }
     return refused;
 }

@@ -8,8 +8,8 @@
 #include <stdlib.h>
 
 #include "geometry.h"
-#include "hertz_table.h"
 #include "internal.h"
+#include "prepare_scalar.h"
 
 /* Where a field lives: contacts[index] of a batch, or a free-standing struct. */
 typedef struct where {
@@ -250,13 +250,6 @@ static wrc_status check_semi_axes(const wrc_contact *c, where w, wrc_error *err)
     return WRC_OK;
 }
 
-/* The test of check_hertz_scale() on c0^3 = num / den (both positive), without a division:
- * shared with the fast path. */
-static inline int hertz_scale_in_domain(double num, double den)
-{
-    return num <= WRC_HERTZ_SCALE_HI3 * den && num >= WRC_HERTZ_SCALE_LO3 * den;
-}
-
 /* Hertz's scale c0 = [3 N (1 - nu^2) / (2 E (A + B))]^(1/3): the semi-axes it gives, at
  * most WRC_HERTZ_M_MAX c0 and at least WRC_HERTZ_N_MIN c0 inside Kalker's table, must lie
  * in the semi-axes' range. Checked on c0^3, so no cube root is taken. */
@@ -267,7 +260,7 @@ static wrc_status check_hertz_scale(const wrc_contact *c, double A, double B, wh
     /* c0^3 = num / den, compared without the division (both are positive) */
     const double num = 3.0 * c->load * (1.0 - c->poisson * c->poisson);
     const double den = 2.0 * c->young * (A + B);
-    if (hertz_scale_in_domain(num, den))
+    if (wrc__hertz_scale_in_domain(num, den))
         return WRC_OK;
     double c03 = num / den;
     return wrc__fail(err, WRC_OUT_OF_RANGE, FIELD("load"), c->load,
@@ -303,94 +296,11 @@ static wrc_status check_tangential(const wrc_contact *c, where w, wrc_error *err
     return WRC_OK;
 }
 
-/* ---- the fast path ----------------------------------------------------------------------
- * The same conditions as the checks above, as bare comparisons (NaN fails each), so that a
- * contact inside the domain costs a few dozen instructions; only a contact outside it goes
- * through the checks that find and name its field. It may only be stricter than they are:
- * the fuzz target and tests/test_domain.c check that it accepts nothing they refuse. */
-static inline int in(double v, double lo, double hi)
-{
-    return v >= lo && v <= hi;
-}
-
-static inline int zero_or_in(double v, double lo, double hi)
-{
-    return v == 0.0 || in(v, lo, hi);
-}
-
-/* 1/R for a radius in the domain (INFINITY: 0), or NaN for one outside. */
-static inline double inverse_radius(double r)
-{
-    if (r == INFINITY || r == -INFINITY)
-        return 0.0;
-    return in(fabs(r), WRC_RADIUS_MIN, WRC_RADIUS_MAX) ? 1.0 / r : NAN;
-}
-
-/* A and B of a geometry of curvatures or radii, by the formulas of curvatures() (so the
- * same bits), and whether they lie in the domain. A and B are always set (NaN where a
- * radius is outside its range): the preparation reads them for every validated contact,
- * the few this fast test refuses and the detailed checks accept included. */
-static inline int curvatures_in_domain(const wrc_geometry *g, double *A, double *B)
-{
-    if (g->kind == WRC_GEOMETRY_CURVATURES) {
-        *A = g->curvature_a;
-        *B = g->curvature_b;
-    } else {
-        double kw = inverse_radius(g->wheel_radius), krail = inverse_radius(g->rail_radius);
-        *A = 0.5 * (1.0 / g->rolling_radius);
-        *B = 0.5 * (krail - kw);
-        double larger = fabs(krail) > fabs(kw) ? fabs(krail) : fabs(kw);
-        if (g->kind != WRC_GEOMETRY_RADII || !in(g->rolling_radius, WRC_RADIUS_MIN, WRC_RADIUS_MAX) ||
-            !(g->rail_radius > 0.0) || isnan(*B) || 2.0 * *B < WRC_RADII_CANCELLATION * larger)
-            return 0;
-    }
-    return in(*A, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX) &&
-           in(*B, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX);
-}
-
-/* The fast test, with the members of *g that it needs itself. */
-static inline int contact_verdict(const wrc_contact *c, wrc_checked *g)
-{
-    const wrc_geometry *geo = &c->geometry;
-    int ok = in(c->load, WRC_LOAD_MIN, WRC_LOAD_MAX) && in(c->young, WRC_YOUNG_MIN, WRC_YOUNG_MAX) &&
-             c->poisson >= 0.0 && c->poisson < 0.5 &&
-             zero_or_in(c->shear, WRC_SHEAR_MIN, WRC_SHEAR_MAX) &&
-             zero_or_in(c->friction, WRC_FRICTION_MIN, WRC_FRICTION_MAX) &&
-             fabs(c->xi) <= WRC_CREEPAGE_MAX && fabs(c->eta) <= WRC_CREEPAGE_MAX &&
-             fabs(c->phi) <= WRC_SPIN_MAX;
-    if (geo->kind == WRC_GEOMETRY_SEMI_AXES) {
-        double a = geo->semi_axis_a, b = geo->semi_axis_b;
-        if (!ok || !in(a, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX) || !in(b, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX))
-            return 0;
-        double ratio = a / b, p0 = 3.0 * c->load / (2.0 * M_PI * a * b);
-        return in(ratio, WRC_KALKER_MIN_RATIO, WRC_KALKER_MAX_RATIO) &&
-               in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX);
-    }
-    /* every member set whatever the verdict (see curvatures_in_domain) */
-    ok = curvatures_in_domain(geo, &g->A, &g->B) && ok;
-    g->cos_theta = fabs(g->B - g->A) / (g->A + g->B);
-    /* check_hertz_scale's c0^3 = num / den */
-    g->scale_num = 3.0 * c->load * (1.0 - c->poisson * c->poisson);
-    g->scale_den = 2.0 * c->young * (g->A + g->B);
-    return ok && g->cos_theta <= wrc__cos_theta_kalker_limit &&
-           hertz_scale_in_domain(g->scale_num, g->scale_den);
-}
-
-/* c0^3, its inverse and the Hertz table's abscissa for the preparation, computed with the
- * checks, whose other work is comparisons: the divider has room there. */
-static inline void hertz_inputs(const wrc_contact *c, wrc_checked *g)
-{
-    if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES)
-        return;
-    g->c0_cubed = g->scale_num / g->scale_den;
-    g->inverse_c0_cubed = g->scale_den / g->scale_num;
-    g->abscissa = wrc__hertz_table_abscissa(g->cos_theta);
-}
-
+/* ---- the fast path: prepare_scalar.h's test --------------------------------------------- */
 int wrc__contact_checked(const wrc_contact *c, wrc_checked *g)
 {
-    int ok = contact_verdict(c, g);
-    hertz_inputs(c, g);
+    int ok = wrc__contact_verdict(c, g);
+    wrc__hertz_inputs(c, g);
     return ok;
 }
 
@@ -399,9 +309,9 @@ size_t wrc__first_refused(const wrc_contact *c, size_t first, size_t n, wrc_chec
 {
     for (size_t k = first; k < n; k++) {
         wrc_checked spare, *dst = k < kept ? &g[k] : &spare;
-        int ok = contact_verdict(&c[k], dst);
+        int ok = wrc__contact_verdict(&c[k], dst);
         if (k < kept) /* past them, the verdict alone: those records are not kept */
-            hertz_inputs(&c[k], dst);
+            wrc__hertz_inputs(&c[k], dst);
         if (!ok)
             return k;
     }

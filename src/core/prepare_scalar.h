@@ -1,0 +1,203 @@
+/* SPDX-License-Identifier: Apache-2.0 */
+/* One contact's fast test (validate.c) and preparation (prepare.c), inline: the scalar
+ * path's arithmetic in one place, compiled into validate.c and prepare.c for every build
+ * and into prepare_avx2.c (-mavx2, no multiply-add fused: the same bits), where a call of
+ * one contact runs it whole in registers (wrc__check_prepare_one). */
+#ifndef WRC_PREPARE_SCALAR_H
+#define WRC_PREPARE_SCALAR_H
+
+#include <math.h>
+
+#include "cube_root.h"
+#include "hertz_table.h"
+#include "internal.h"
+#include "kalker_lookup.h"
+
+/* ---- the fast test ----------------------------------------------------------------------
+ * The same conditions as validate.c's detailed checks, as bare comparisons (NaN fails
+ * each), so that a contact inside the domain costs a few dozen instructions; only a
+ * contact outside it goes through the checks that find and name its field. It may only be
+ * stricter than they are: the fuzz target and tests/test_domain.c check that it accepts
+ * nothing they refuse. */
+static inline int wrc__in(double v, double lo, double hi)
+{
+    return v >= lo && v <= hi;
+}
+
+static inline int wrc__zero_or_in(double v, double lo, double hi)
+{
+    return v == 0.0 || wrc__in(v, lo, hi);
+}
+
+/* The test of validate.c's check_hertz_scale() on c0^3 = num / den (both positive),
+ * without a division. */
+static inline int wrc__hertz_scale_in_domain(double num, double den)
+{
+    return num <= WRC_HERTZ_SCALE_HI3 * den && num >= WRC_HERTZ_SCALE_LO3 * den;
+}
+
+/* 1/R for a radius in the domain (INFINITY: 0), or NaN for one outside. */
+static inline double wrc__inverse_radius(double r)
+{
+    if (r == INFINITY || r == -INFINITY)
+        return 0.0;
+    return wrc__in(fabs(r), WRC_RADIUS_MIN, WRC_RADIUS_MAX) ? 1.0 / r : NAN;
+}
+
+/* A and B of a geometry of curvatures or radii, by the formulas of validate.c's
+ * curvatures() (so the same bits), and whether they lie in the domain. A and B are always
+ * set (NaN where a radius is outside its range): the preparation reads them for every
+ * validated contact, the few this fast test refuses and the detailed checks accept
+ * included. */
+static inline int wrc__curvatures_in_domain(const wrc_geometry *g, double *A, double *B)
+{
+    if (g->kind == WRC_GEOMETRY_CURVATURES) {
+        *A = g->curvature_a;
+        *B = g->curvature_b;
+    } else {
+        double kw = wrc__inverse_radius(g->wheel_radius);
+        double krail = wrc__inverse_radius(g->rail_radius);
+        *A = 0.5 * (1.0 / g->rolling_radius);
+        *B = 0.5 * (krail - kw);
+        double larger = fabs(krail) > fabs(kw) ? fabs(krail) : fabs(kw);
+        if (g->kind != WRC_GEOMETRY_RADII ||
+            !wrc__in(g->rolling_radius, WRC_RADIUS_MIN, WRC_RADIUS_MAX) ||
+            !(g->rail_radius > 0.0) || isnan(*B) || 2.0 * *B < WRC_RADII_CANCELLATION * larger)
+            return 0;
+    }
+    return wrc__in(*A, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX) &&
+           wrc__in(*B, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX);
+}
+
+/* The fast test, with the members of *g that it needs itself. */
+static inline int wrc__contact_verdict(const wrc_contact *c, wrc_checked *g)
+{
+    const wrc_geometry *geo = &c->geometry;
+    int ok = wrc__in(c->load, WRC_LOAD_MIN, WRC_LOAD_MAX) &&
+             wrc__in(c->young, WRC_YOUNG_MIN, WRC_YOUNG_MAX) && c->poisson >= 0.0 &&
+             c->poisson < 0.5 && wrc__zero_or_in(c->shear, WRC_SHEAR_MIN, WRC_SHEAR_MAX) &&
+             wrc__zero_or_in(c->friction, WRC_FRICTION_MIN, WRC_FRICTION_MAX) &&
+             fabs(c->xi) <= WRC_CREEPAGE_MAX && fabs(c->eta) <= WRC_CREEPAGE_MAX &&
+             fabs(c->phi) <= WRC_SPIN_MAX;
+    if (geo->kind == WRC_GEOMETRY_SEMI_AXES) {
+        double a = geo->semi_axis_a, b = geo->semi_axis_b;
+        if (!ok || !wrc__in(a, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX) ||
+            !wrc__in(b, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX))
+            return 0;
+        double ratio = a / b, p0 = 3.0 * c->load / (2.0 * M_PI * a * b);
+        return wrc__in(ratio, WRC_KALKER_MIN_RATIO, WRC_KALKER_MAX_RATIO) &&
+               wrc__in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX);
+    }
+    /* every member set whatever the verdict (see wrc__curvatures_in_domain) */
+    ok = wrc__curvatures_in_domain(geo, &g->A, &g->B) && ok;
+    g->cos_theta = fabs(g->B - g->A) / (g->A + g->B);
+    /* check_hertz_scale's c0^3 = num / den */
+    g->scale_num = 3.0 * c->load * (1.0 - c->poisson * c->poisson);
+    g->scale_den = 2.0 * c->young * (g->A + g->B);
+    return ok && g->cos_theta <= wrc__cos_theta_kalker_limit &&
+           wrc__hertz_scale_in_domain(g->scale_num, g->scale_den);
+}
+
+/* c0^3, its inverse and the Hertz table's abscissa for the preparation, computed with the
+ * checks, whose other work is comparisons: the divider has room there. */
+static inline void wrc__hertz_inputs(const wrc_contact *c, wrc_checked *g)
+{
+    if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES)
+        return;
+    g->c0_cubed = g->scale_num / g->scale_den;
+    g->inverse_c0_cubed = g->scale_den / g->scale_num;
+    g->abscissa = wrc__hertz_table_abscissa(g->cos_theta);
+}
+
+/* ---- the preparation ----------------------------------------------------------------- */
+/* 1 for a given shear modulus, else 2 (1 + nu): G = (shear or E) / h. */
+static inline double wrc__shear_divisor(const wrc_contact *c)
+{
+    return c->shear > 0.0 ? 1.0 : 2.0 * (1.0 + c->poisson);
+}
+
+/* The ellipse of a contact (as given, or Hertz's) and what the flexibilities divide by:
+ * Kalker's g, 1 / (a b h) and sqrt(a b). For Hertz's ellipse they are taken from m and n,
+ * which the table gives before the cube root is done (a/b = m/n: g = n/m), so that the
+ * contact's divisions do not wait on its cube root. */
+static inline void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g,
+                                wrc_prepared *p)
+{
+    const double h = wrc__shear_divisor(c);
+    if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
+        const double a = c->geometry.semi_axis_a, b = c->geometry.semi_axis_b;
+        p->a = a;
+        p->b = b;
+        g->kalker_g = wrc__kalker_g(a, b);
+        g->kalker_branch = a > b;
+        g->inverse = 1.0 / (a * b * h);
+        g->root_ab = sqrt(a * b);
+        return;
+    }
+    double m, nn, r;
+    if (cfg->hertz_mode == WRC_HERTZ_EXACT)
+        wrc__hertz_exact_cos(g->cos_theta, &m, &nn, &r, NULL);
+    else
+        wrc__hertz_table_at_abscissa(g->abscissa, &m, &nn, &r);
+    const double inverse_mnh = 1.0 / (m * nn * h), root_mn = sqrt(m * nn);
+    g->kalker_g = nn / m; /* n <= m */
+    const double c0 = wrc__cbrt_given_inverse(g->c0_cubed, g->inverse_c0_cubed);
+    const double inverse_c0 = c0 * c0 * g->inverse_c0_cubed;
+    /* the major axis lies along the direction of the smaller relative curvature */
+    int major_along_x = g->A <= g->B;
+    /* a > b, from m and n (c0 > 0), so that Kalker's lookup need not wait on the cube
+     * root (it differs from the rounded a > b only where m c0 and n c0 round equal) */
+    g->kalker_branch = major_along_x ? m > nn : nn > m;
+    p->a = (major_along_x ? m : nn) * c0;
+    p->b = (major_along_x ? nn : m) * c0;
+    g->inverse = inverse_mnh * inverse_c0 * inverse_c0;
+    g->root_ab = root_mn * c0;
+}
+
+/* Kalker's coefficients at the ellipse and the flexibilities folded into the slips;
+ * inverse_sum = 1 / cfg->pressure_sum. */
+static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g,
+                                      wrc_prepared *p, wrc_kalker_cache *cache,
+                                      double inverse_sum)
+{
+    const double b = p->b;
+    wrc_creep_coefficients kc;
+    if (cache) {
+        if (!cache->valid || cache->poisson != c->poisson)
+            wrc__kalker_cache_use(cache, c->poisson);
+        wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], g->kalker_branch,
+                              g->kalker_g, &kc);
+    } else {
+        wrc__kalker_lookup_g(g->kalker_branch, g->kalker_g, c->poisson, &kc);
+    }
+    /* one division (wrc__ellipse) for 1/(a b) and G/a */
+    const double inv_ab = g->inverse * wrc__shear_divisor(c), inv_a = b * inv_ab;
+    const double G_over_a = (c->shear > 0.0 ? c->shear : c->young) * b * g->inverse;
+    p->traction_scale = c->friction * c->load * inv_ab * inverse_sum; /* f N/(a b S) */
+    /* Flexibilities, eq. (16)-(18), folded into the slips: c / L. */
+    p->cx = c->xi * (3.0 / 8.0) * kc.c11 * G_over_a;                           /* xi / L1 */
+    p->cy = c->eta * (3.0 / 8.0) * kc.c22 * G_over_a;                          /* eta / L2 */
+    p->cs = c->phi * (4.0 / M_PI) * kc.c23 * G_over_a * g->root_ab * inv_a;    /* phi / L3 */
+    p->c11 = kc.c11;
+    p->c22 = kc.c22;
+    p->c23 = kc.c23;
+}
+
+/* The fast test of one contact and, where it passes, its preparation into *p (the bits of
+ * wrc__contact_checked() then wrc__prepare_many()), the record kept in registers. Returns
+ * the verdict; *p is not written where it fails. */
+static inline int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contact *c,
+                                         wrc_prepared *p, wrc_kalker_cache *cache)
+{
+    wrc_checked g;
+    if (!wrc__contact_verdict(c, &g))
+        return 0;
+    wrc__hertz_inputs(c, &g);
+    wrc_prepared out;
+    wrc__ellipse(cfg, c, &g, &out);
+    wrc__flexibilities(c, &g, &out, cache, 1.0 / cfg->pressure_sum);
+    *p = out;
+    return 1;
+}
+
+#endif
