@@ -8,6 +8,9 @@
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 /* cbrt(x) within 0.5 ulp plus the error of one last step (tests/test_hertz.c measures the
  * worst over the whole range of doubles, in ulps; an exact cube gives its root exactly).
@@ -45,6 +48,20 @@ static inline double wrc__cbrt_given_inverse(double x, double inv_x)
 {
     if (!(x >= WRC_CBRT_LO && x <= WRC_CBRT_HI))
         return cbrt(x);
+    static const double root_of_2_to[3] = {1.0, WRC_CBRT_2, WRC_CBRT_4};
+#if defined(__SSE2__)
+    /* The same operations on the bits in the vector register that holds x (no round trip
+     * through a general register on the mantissa's chain: about 10 cycles fewer). */
+    const __m128i bits = _mm_castpd_si128(_mm_set_sd(x));
+    const __m128i t = _mm_add_epi64(_mm_srli_epi64(bits, 52), _mm_set1_epi64x(2046));
+    /* t / 3 as (t 43691) >> 17: 3 * 43691 = 2^17 + 1, exact for t < 2^17 (t <= 4093) */
+    const __m128i q = _mm_srli_epi64(_mm_mul_epu32(t, _mm_set1_epi64x(43691)), 17);
+    const int r = _mm_cvtsi128_si32(_mm_sub_epi64(t, _mm_add_epi64(q, _mm_add_epi64(q, q))));
+    const __m128i m_bits = _mm_or_si128(_mm_and_si128(bits, _mm_set1_epi64x(0x000FFFFFFFFFFFFFll)),
+                                        _mm_set1_epi64x(0x3FF0000000000000ll));
+    const double m = _mm_cvtsd_f64(_mm_castsi128_pd(m_bits));
+    const double scale = _mm_cvtsd_f64(_mm_castsi128_pd(_mm_slli_epi64(q, 52)));
+#else
     uint64_t bits;
     memcpy(&bits, &x, sizeof bits);
     const unsigned t = (unsigned)(bits >> 52) + 2046u; /* e + 3 * 1023, e = exponent of x */
@@ -55,15 +72,22 @@ static inline double wrc__cbrt_given_inverse(double x, double inv_x)
     double m, scale;
     memcpy(&m, &m_bits, sizeof m);
     memcpy(&scale, &scale_bits, sizeof scale);
+#endif
     /* cbrt(m) on [1, 2): the Chebyshev interpolant at 6 nodes, in u = 2 m - 3 (exact) */
     const double u = 2.0 * m - 3.0, u2 = u * u;
     const double p = (WRC_CBRT_P0 + WRC_CBRT_P1 * u) +
                      u2 * ((WRC_CBRT_P2 + WRC_CBRT_P3 * u) + u2 * (WRC_CBRT_P4 + WRC_CBRT_P5 * u));
-    static const double root_of_2_to[3] = {1.0, WRC_CBRT_2, WRC_CBRT_4};
     double y = p * root_of_2_to[r] * scale;
+#if defined(__SSE2__)
+    __m128i y_bits = _mm_castpd_si128(_mm_set_sd(y));
+    y_bits = _mm_and_si128(_mm_add_epi64(y_bits, _mm_set1_epi64x(1ll << 35)),
+                           _mm_set1_epi64x(~((1ll << 36) - 1))); /* 17 significant bits, rounded */
+    y = _mm_cvtsd_f64(_mm_castsi128_pd(y_bits));
+#else
     memcpy(&bits, &y, sizeof bits);
     bits = (bits + (1ull << 35)) & ~((1ull << 36) - 1); /* 17 significant bits, rounded */
     memcpy(&y, &bits, sizeof y);
+#endif
     const double s = (x - y * y * y) * inv_x;
     return y + y * s * (WRC_CBRT_S1 + s * (WRC_CBRT_S2 + s * WRC_CBRT_S3));
 }

@@ -32,6 +32,20 @@ static inline void wrc__hertz_table_at_abscissa(double s, double *m, double *n,
     *r_approach = lo[2] + w * (hi[2] - lo[2]);
 }
 
+/* The same for the preparation of a validated contact, whose abscissa is a number: no
+ * guard for a NaN weight (a few cycles on one contact's longest chain), the same bits. */
+static inline void wrc__hertz_table_at_valid(double s, double *m, double *n, double *r_approach)
+{
+    double u = (s - wrc__hertz_table_start) * wrc__hertz_table_inverse_step;
+    const int last = wrc__hertz_table_count - 2; /* clamped: never outside the table */
+    int i = u >= (double)last ? last : u >= 0.0 ? (int)u : 0;
+    double w = u - i;
+    const double *lo = wrc__hertz_table[i], *hi = wrc__hertz_table[i + 1];
+    *m = lo[0] + w * (hi[0] - lo[0]);
+    *n = lo[1] + w * (hi[1] - lo[1]);
+    *r_approach = lo[2] + w * (hi[2] - lo[2]);
+}
+
 /* m, n, r at cos(theta); see wrc__hertz_table_cos. */
 static inline void wrc__hertz_table_at(double cos_theta, double *m, double *n, double *r_approach)
 {

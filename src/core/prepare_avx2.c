@@ -612,6 +612,8 @@ size_t wrc__check_prepare_avx2(const wrc_config *cfg, const wrc_contact *c, size
                                size_t n, size_t kept, wrc_prepared *p, wrc_kalker_cache *cache)
 {
     size_t k = first;
+    if (n - k == 1 && kept > k) /* a call of one contact: straight to the scalar path */
+        return wrc__check_prepare_one(cfg, &c[k], &p[k], cache) ? n : k;
     const double inverse_sum = n - k >= 4 ? 1.0 / cfg->pressure_sum : 0.0; /* (the lanes') */
     while (n - k >= 4) {
         const size_t groups = (n - k) / 4 < BLOCK_GROUPS ? (n - k) / 4 : BLOCK_GROUPS;

@@ -138,7 +138,7 @@ static inline void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc
     if (cfg->hertz_mode == WRC_HERTZ_EXACT)
         wrc__hertz_exact_cos(g->cos_theta, &m, &nn, &r, NULL);
     else
-        wrc__hertz_table_at_abscissa(g->abscissa, &m, &nn, &r);
+        wrc__hertz_table_at_valid(g->abscissa, &m, &nn, &r);
     const double inverse_mnh = 1.0 / (m * nn * h), root_mn = sqrt(m * nn);
     g->kalker_g = nn / m; /* n <= m */
     const double c0 = wrc__cbrt_given_inverse(g->c0_cubed, g->inverse_c0_cubed);
@@ -193,10 +193,8 @@ static inline int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contac
     if (!wrc__contact_verdict(c, &g))
         return 0;
     wrc__hertz_inputs(c, &g);
-    wrc_prepared out;
-    wrc__ellipse(cfg, c, &g, &out);
-    wrc__flexibilities(c, &g, &out, cache, 1.0 / cfg->pressure_sum);
-    *p = out;
+    wrc__ellipse(cfg, c, &g, p);
+    wrc__flexibilities(c, &g, p, cache, 1.0 / cfg->pressure_sum);
     return 1;
 }
 
