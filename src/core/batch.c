@@ -349,11 +349,31 @@ static wrc_status validate_prepare_first(const wrc_config *cfg, wrc_workspace *w
     return WRC_OK;
 }
 
+/* A call of one contact through FASTSIM's fast kernel: checked and prepared in one step
+ * (the record kept in registers), then solved, without the batch's loops. */
+static wrc_status solve_one_fast(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *c,
+                                 wrc_result *result, wrc_error *err)
+{
+    if (!wrc__check_prepare_single(cfg, c, ws->prep, &ws->kalker)) {
+        wrc_status s = wrc__validate_contact_detailed(cfg, c, 0, err);
+        if (s)
+            return s;
+        wrc__prepare(cfg, c, ws->prep, &ws->kalker); /* refused by the fast test alone */
+    }
+    if (cfg->precision == WRC_PRECISION_FLOAT)
+        cfg->contacts_float(cfg, ws->prep, 1, result, ws->scratch);
+    else
+        cfg->contacts_double(cfg, ws->prep, 1, result, ws->scratch);
+    return WRC_OK;
+}
+
 wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
                                    const wrc_contact *contacts, size_t n, wrc_result *results,
                                    const wrc_cells *cells, wrc_error *err)
 {
     wrc_rows_fn rows = fast_rows(cfg, cells);
+    if (n == 1 && rows)
+        return solve_one_fast(cfg, ws, contacts, results, err);
     const int lanes2 = fastsim2_lanes(cfg, cells);
     const size_t held = rows || lanes2 ? (n < ws->held ? n : ws->held) : 0;
     wrc_status s = validate_prepare_first(cfg, ws, contacts, n, held, err);

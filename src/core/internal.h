@@ -321,6 +321,11 @@ int wrc__prepare_in_lanes(const wrc_config *cfg);
  * where wrc__prepare_in_lanes(). */
 size_t wrc__check_prepare(const wrc_config *cfg, const wrc_contact *c, size_t first, size_t n,
                           size_t kept, wrc_prepared *p, wrc_kalker_cache *cache);
+/* The fast test of one contact and, where it passes, its preparation into *p, kept in
+ * registers between the two (prepare_scalar.h): 1, or 0 where the test refuses it (*p not
+ * written). The bits of wrc__contact_checked() then wrc__prepare_many(). */
+int wrc__check_prepare_single(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
+                              wrc_kalker_cache *cache);
 /* The first contact in [first, n) that the fast test refuses, or n: the lanes' test where
  * wrc__prepare_in_lanes() (kept 0: nothing prepared), else wrc__first_refused()'s. */
 size_t wrc__first_refused_by(const wrc_config *cfg, const wrc_contact *c, size_t first,

@@ -87,6 +87,16 @@ size_t wrc__check_prepare(const wrc_config *cfg, const wrc_contact *c, size_t fi
 #endif
 }
 
+int wrc__check_prepare_single(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
+                              wrc_kalker_cache *cache)
+{
+#ifdef WRC_HAVE_AVX2_KERNEL
+    if (cfg->kernel == WRC_KERNEL_AVX2)
+        return wrc__check_prepare_one_avx2(cfg, c, p, cache);
+#endif
+    return wrc__check_prepare_one(cfg, c, p, cache);
+}
+
 size_t wrc__first_refused_by(const wrc_config *cfg, const wrc_contact *c, size_t first,
                              size_t n)
 {

@@ -608,6 +608,12 @@ static size_t block(const wrc_config *cfg, const wrc_contact *c, size_t k, size_
     return refused_at;
 }
 
+int wrc__check_prepare_one_avx2(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
+                                wrc_kalker_cache *cache)
+{
+    return wrc__check_prepare_one(cfg, c, p, cache);
+}
+
 size_t wrc__check_prepare_avx2(const wrc_config *cfg, const wrc_contact *c, size_t first,
                                size_t n, size_t kept, wrc_prepared *p, wrc_kalker_cache *cache)
 {

@@ -15,6 +15,11 @@
 size_t wrc__check_prepare_avx2(const wrc_config *cfg, const wrc_contact *c, size_t first,
                                size_t n, size_t kept, wrc_prepared *p, wrc_kalker_cache *cache);
 
+/* prepare_scalar.h's wrc__check_prepare_one, built with the lanes' instruction set (the
+ * same bits: no multiply-add fused). */
+int wrc__check_prepare_one_avx2(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
+                                wrc_kalker_cache *cache);
+
 /* The cube root of wrc__cbrt_given_inverse() in each of 4 lanes (for the test). */
 void wrc__cbrt_lanes_avx2(const double x[4], const double inv_x[4], double out[4]);
 

@@ -175,8 +175,9 @@ wrc_status wrc_solve(wrc_solver *h, const wrc_contact *contacts, size_t n, wrc_r
      * here the fast test over the batch (in AVX2 lanes where the kernel is AVX2), unless
      * the backend checks it itself (caps.validates); a contact the test refuses gets the
      * checks that name the field (it may still pass them). */
-    const size_t checked = h->ops->caps.validates ? n : 0;
-    for (size_t k = checked; (k = wrc__first_refused_by(&h->cfg, contacts, k, n)) < n; k++) {
+    for (size_t k = 0; !h->ops->caps.validates &&
+                       (k = wrc__first_refused_by(&h->cfg, contacts, k, n)) < n;
+         k++) {
         wrc_status s = wrc__validate_contact_detailed(&h->cfg, &contacts[k], k, &h->error);
         if (s)
             return s;
