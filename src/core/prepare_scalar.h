@@ -36,32 +36,32 @@ static inline int wrc__hertz_scale_in_domain(double num, double den)
     return num <= WRC_HERTZ_SCALE_HI3 * den && num >= WRC_HERTZ_SCALE_LO3 * den;
 }
 
-/* 1/R for a radius in the domain (INFINITY: 0), or NaN for one outside. */
-static inline double wrc__inverse_radius(double r)
+/* A radius the domain allows: |R| in range, or infinite (a straight profile). */
+static inline int wrc__radius_ok(double r)
 {
-    if (r == INFINITY || r == -INFINITY)
-        return 0.0;
-    return wrc__in(fabs(r), WRC_RADIUS_MIN, WRC_RADIUS_MAX) ? 1.0 / r : NAN;
+    return r == INFINITY || r == -INFINITY || wrc__in(fabs(r), WRC_RADIUS_MIN, WRC_RADIUS_MAX);
 }
 
 /* A and B of a geometry of curvatures or radii, by the formulas of validate.c's
- * curvatures() (so the same bits), and whether they lie in the domain. A and B are always
- * set (NaN where a radius is outside its range): the preparation reads them for every
- * validated contact, the few this fast test refuses and the detailed checks accept
- * included. */
+ * curvatures() (so the same bits), and whether they lie in the domain. The divisions come
+ * before the tests (1/INFINITY is 0, a straight profile), so that they start while the
+ * processor is still taking in the comparisons. A and B are set whatever the verdict: the
+ * preparation reads them for every validated contact, the few this fast test refuses and
+ * the detailed checks accept included (whose radii are in range, so the values are those
+ * of curvatures()). */
 static inline int wrc__curvatures_in_domain(const wrc_geometry *g, double *A, double *B)
 {
     if (g->kind == WRC_GEOMETRY_CURVATURES) {
         *A = g->curvature_a;
         *B = g->curvature_b;
     } else {
-        double kw = wrc__inverse_radius(g->wheel_radius);
-        double krail = wrc__inverse_radius(g->rail_radius);
+        const double kw = 1.0 / g->wheel_radius, krail = 1.0 / g->rail_radius;
         *A = 0.5 * (1.0 / g->rolling_radius);
         *B = 0.5 * (krail - kw);
         double larger = fabs(krail) > fabs(kw) ? fabs(krail) : fabs(kw);
         if (g->kind != WRC_GEOMETRY_RADII ||
             !wrc__in(g->rolling_radius, WRC_RADIUS_MIN, WRC_RADIUS_MAX) ||
+            !wrc__radius_ok(g->wheel_radius) || !wrc__radius_ok(g->rail_radius) ||
             !(g->rail_radius > 0.0) || isnan(*B) || 2.0 * *B < WRC_RADII_CANCELLATION * larger)
             return 0;
     }
@@ -69,33 +69,55 @@ static inline int wrc__curvatures_in_domain(const wrc_geometry *g, double *A, do
            wrc__in(*B, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX);
 }
 
-/* The fast test, with the members of *g that it needs itself. */
-static inline int wrc__contact_verdict(const wrc_contact *c, wrc_checked *g)
+/* The material's, the friction's and the creepages' part of the fast test. */
+static inline int wrc__material_in_domain(const wrc_contact *c)
 {
-    const wrc_geometry *geo = &c->geometry;
-    int ok = wrc__in(c->load, WRC_LOAD_MIN, WRC_LOAD_MAX) &&
-             wrc__in(c->young, WRC_YOUNG_MIN, WRC_YOUNG_MAX) && c->poisson >= 0.0 &&
-             c->poisson < 0.5 && wrc__zero_or_in(c->shear, WRC_SHEAR_MIN, WRC_SHEAR_MAX) &&
-             wrc__zero_or_in(c->friction, WRC_FRICTION_MIN, WRC_FRICTION_MAX) &&
-             fabs(c->xi) <= WRC_CREEPAGE_MAX && fabs(c->eta) <= WRC_CREEPAGE_MAX &&
-             fabs(c->phi) <= WRC_SPIN_MAX;
-    if (geo->kind == WRC_GEOMETRY_SEMI_AXES) {
-        double a = geo->semi_axis_a, b = geo->semi_axis_b;
-        if (!ok || !wrc__in(a, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX) ||
-            !wrc__in(b, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX))
-            return 0;
-        double ratio = a / b, p0 = 3.0 * c->load / (2.0 * M_PI * a * b);
-        return wrc__in(ratio, WRC_KALKER_MIN_RATIO, WRC_KALKER_MAX_RATIO) &&
-               wrc__in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX);
-    }
-    /* every member set whatever the verdict (see wrc__curvatures_in_domain) */
-    ok = wrc__curvatures_in_domain(geo, &g->A, &g->B) && ok;
+    return wrc__in(c->load, WRC_LOAD_MIN, WRC_LOAD_MAX) &&
+           wrc__in(c->young, WRC_YOUNG_MIN, WRC_YOUNG_MAX) && c->poisson >= 0.0 &&
+           c->poisson < 0.5 && wrc__zero_or_in(c->shear, WRC_SHEAR_MIN, WRC_SHEAR_MAX) &&
+           wrc__zero_or_in(c->friction, WRC_FRICTION_MIN, WRC_FRICTION_MAX) &&
+           fabs(c->xi) <= WRC_CREEPAGE_MAX && fabs(c->eta) <= WRC_CREEPAGE_MAX &&
+           fabs(c->phi) <= WRC_SPIN_MAX;
+}
+
+/* The fast test of given semi-axes (after the material's). */
+static inline int wrc__semi_axes_in_domain(const wrc_contact *c)
+{
+    const double a = c->geometry.semi_axis_a, b = c->geometry.semi_axis_b;
+    if (!wrc__in(a, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX) ||
+        !wrc__in(b, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX))
+        return 0;
+    double ratio = a / b, p0 = 3.0 * c->load / (2.0 * M_PI * a * b);
+    return wrc__in(ratio, WRC_KALKER_MIN_RATIO, WRC_KALKER_MAX_RATIO) &&
+           wrc__in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX);
+}
+
+/* For curvatures or radii: A, B, cos theta and c0^3's numerator and denominator into *g
+ * (whatever the verdict), and whether the geometry's part of the test passes. */
+static inline int wrc__hertz_values(const wrc_contact *c, wrc_checked *g)
+{
+    const int ok = wrc__curvatures_in_domain(&c->geometry, &g->A, &g->B);
     g->cos_theta = fabs(g->B - g->A) / (g->A + g->B);
     /* check_hertz_scale's c0^3 = num / den */
     g->scale_num = 3.0 * c->load * (1.0 - c->poisson * c->poisson);
     g->scale_den = 2.0 * c->young * (g->A + g->B);
-    return ok && g->cos_theta <= wrc__cos_theta_kalker_limit &&
+    return ok;
+}
+
+/* The rest of the test on those values: Kalker's table and Hertz's scale. */
+static inline int wrc__hertz_in_domain(const wrc_checked *g)
+{
+    return g->cos_theta <= wrc__cos_theta_kalker_limit &&
            wrc__hertz_scale_in_domain(g->scale_num, g->scale_den);
+}
+
+/* The fast test, with the members of *g that it needs itself. */
+static inline int wrc__contact_verdict(const wrc_contact *c, wrc_checked *g)
+{
+    if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES)
+        return wrc__material_in_domain(c) && wrc__semi_axes_in_domain(c);
+    const int geometry_ok = wrc__hertz_values(c, g); /* its divisions first */
+    return wrc__material_in_domain(c) && geometry_ok && wrc__hertz_in_domain(g);
 }
 
 /* c0^3, its inverse and the Hertz table's abscissa for the preparation, computed with the
@@ -190,9 +212,17 @@ static inline int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contac
                                          wrc_prepared *p, wrc_kalker_cache *cache)
 {
     wrc_checked g;
-    if (!wrc__contact_verdict(c, &g))
-        return 0;
-    wrc__hertz_inputs(c, &g);
+    if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
+        if (!wrc__material_in_domain(c) || !wrc__semi_axes_in_domain(c))
+            return 0;
+    } else {
+        /* every division and square root of the test and of Hertz's inputs first, the
+         * comparisons after them (the values are those of wrc__contact_checked) */
+        const int geometry_ok = wrc__hertz_values(c, &g);
+        wrc__hertz_inputs(c, &g);
+        if (!wrc__material_in_domain(c) || !geometry_ok || !wrc__hertz_in_domain(&g))
+            return 0;
+    }
     wrc__ellipse(cfg, c, &g, p);
     wrc__flexibilities(c, &g, p, cache, 1.0 / cfg->pressure_sum);
     return 1;
