@@ -205,6 +205,15 @@ static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g
     p->c23 = kc.c23;
 }
 
+/* v computed at this point of the program, not sunk by the compiler past the branches that
+ * follow (gcc moves a value's computation to where it is first used): an empty asm that
+ * takes and gives it in a vector register. */
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define WRC_COMPUTED_HERE(v) __asm__ volatile("" : "+x"(v))
+#else
+#define WRC_COMPUTED_HERE(v) ((void)0)
+#endif
+
 /* The fast test of one contact and, where it passes, its preparation into *p (the bits of
  * wrc__contact_checked() then wrc__prepare_many()), the record kept in registers. Returns
  * the verdict; *p is not written where it fails. */
@@ -220,6 +229,10 @@ static inline int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contac
          * comparisons after them (the values are those of wrc__contact_checked) */
         const int geometry_ok = wrc__hertz_values(c, &g);
         wrc__hertz_inputs(c, &g);
+        WRC_COMPUTED_HERE(g.cos_theta);
+        WRC_COMPUTED_HERE(g.c0_cubed);
+        WRC_COMPUTED_HERE(g.inverse_c0_cubed);
+        WRC_COMPUTED_HERE(g.abscissa);
         if (!wrc__material_in_domain(c) || !geometry_ok || !wrc__hertz_in_domain(&g))
             return 0;
     }
