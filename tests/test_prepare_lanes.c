@@ -244,6 +244,75 @@ static void lanes_cube_root_is_the_scalar_one(void **state)
     print_message("%zu cube roots, the same bits\n", checked);
 }
 
+/* A call of one contact (wrc__check_prepare_single, and wrc__check_prepare on one
+ * contact, which the serial batch takes for n = 1): the fast test's verdict of
+ * wrc__contact_in_domain() and, where it passes, wrc__prepare()'s bits; where it refuses,
+ * *p untouched. Valid contacts of each kind and both Hertz modes, and each field the test
+ * reads spoilt (the radii's own range tests too: the divisions now come before them), on
+ * the AVX2 kernel and the generic one. */
+static void one_contact_is_checked_and_prepared_as_the_batch(void **state)
+{
+    (void)state;
+    test_rng r = {test_seed("one_contact_is_checked_and_prepared_as_the_batch", 17)};
+    size_t accepted = 0, refused = 0;
+    for (int setup = 0; setup < 4; setup++) {
+        wrc_options o;
+        wrc_options_init(&o);
+        o.kernel = setup < 2 ? WRC_KERNEL_AVX2 : WRC_KERNEL_GENERIC;
+        o.hertz_mode = setup % 2 ? WRC_HERTZ_EXACT : WRC_HERTZ_TABLE;
+        wrc_config cfg;
+        wrc_error e;
+        if (wrc__config_from_options(&o, NULL, &cfg, &e) != WRC_OK)
+            continue; /* no AVX2 here: the generic setups still run */
+        wrc_kalker_cache one_cache = {0}, scalar_cache = {0};
+        for (int trial = 0; trial < 3000; trial++) {
+            wrc_contact c;
+            valid_batch(&r, trial % 3, 1 + trial % 11, 1, &c);
+            const double bad = trial % 2 ? 1e-6 : 1e31; /* a radius outside its range */
+            switch (trial % 40) {
+            case 0: c.load = -1.0; break;
+            case 1: c.poisson = NAN; break;
+            case 2: c.xi = 11.0; break;
+            case 3: c.friction = -0.1; break;
+            case 4: c.geometry.kind = (wrc_geometry_kind)7; break;
+            case 5: c.young = INFINITY; break;
+            case 6: c.geometry.curvature_b = 200.0 * c.geometry.curvature_a; break;
+            case 7: c.geometry.rolling_radius = trial % 2 ? 0.0 : INFINITY; break;
+            case 8: c.geometry.wheel_radius = trial % 3 ? NAN : bad; break;
+            case 9: c.geometry.rail_radius = trial % 3 ? -0.3 : bad; break;
+            case 10: c.geometry.rail_radius = c.geometry.wheel_radius = 0.3001; break;
+            case 11: c.geometry.semi_axis_b = 20.0 * c.geometry.semi_axis_a; break;
+            case 12: c.geometry.wheel_radius = -INFINITY; break;
+            default: break; /* valid */
+            }
+            const int want_ok = wrc__contact_in_domain(&c);
+            wrc_prepared got, want, untouched;
+            memset(&got, 0xA5, sizeof got);
+            untouched = got;
+            const int ok = wrc__check_prepare_single(&cfg, &c, &got, &one_cache);
+            assert_int_equal(ok, want_ok);
+            /* the independent truth for what it accepts: the detailed checks (validate.c,
+             * which name the field) accept it too */
+            if (ok)
+                assert_int_equal(wrc__validate_contact_detailed(&cfg, &c, 0, &e), WRC_OK);
+            if (!ok) {
+                assert_memory_equal(&got, &untouched, sizeof got);
+                refused++;
+                continue;
+            }
+            wrc__prepare(&cfg, &c, &want, &scalar_cache);
+            assert_same_bits(&got, &want, (size_t)trial);
+            memset(&got, 0xA5, sizeof got);
+            assert_int_equal(wrc__check_prepare(&cfg, &c, 0, 1, 1, &got, &one_cache), 1);
+            assert_same_bits(&got, &want, (size_t)trial);
+            accepted++;
+        }
+    }
+    print_message("%zu contacts accepted with the same bits, %zu refused untouched\n",
+                  accepted, refused);
+    assert_true(accepted > 0 && refused > 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -251,6 +320,7 @@ int main(void)
         cmocka_unit_test(lanes_refuse_the_same_first_contact),
         cmocka_unit_test(lanes_follow_the_kalker_cache_through_a_block),
         cmocka_unit_test(lanes_cube_root_is_the_scalar_one),
+        cmocka_unit_test(one_contact_is_checked_and_prepared_as_the_batch),
     };
     return test_run_group("prepare_lanes", tests);
 }
