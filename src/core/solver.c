@@ -160,7 +160,10 @@ wrc_status wrc_solve(wrc_solver *h, const wrc_contact *contacts, size_t n, wrc_r
 {
     if (!h)
         return WRC_NULL_POINTER;
-    wrc__clear_error(&h->error);
+    /* only a failure writes h->error (wrc__fail: status, field, value, message), so a
+     * handle whose last call succeeded has it clear already */
+    if (h->error.status != WRC_OK || h->error.field[0] || h->error.message[0])
+        wrc__clear_error(&h->error);
     if (!contacts || !results)
         return wrc__fail(&h->error, WRC_NULL_POINTER, contacts ? "results" : "contacts", NAN,
                          "wrc_solve: %s is NULL", contacts ? "results" : "contacts");
