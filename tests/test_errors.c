@@ -203,9 +203,15 @@ static void null_pointers_and_empty_batch(void **state)
     assert_string_equal(wrc_solver_last_error(s)->field, "results");
     assert_int_equal(wrc_solve(s, &c, 0, &r, NULL), WRC_EMPTY_BATCH);
     assert_string_equal(wrc_solver_last_error(s)->field, "n");
-    /* a success clears the error */
-    assert_int_equal(wrc_solve(s, &c, 1, &r, NULL), WRC_OK);
-    assert_int_equal(wrc_solver_last_error(s)->status, WRC_OK);
+    /* a success clears the error, all of it, and a second success leaves it clear (the
+     * handle clears only what a failure wrote) */
+    for (int call = 0; call < 2; call++) {
+        assert_int_equal(wrc_solve(s, &c, 1, &r, NULL), WRC_OK);
+        assert_int_equal(wrc_solver_last_error(s)->status, WRC_OK);
+        assert_string_equal(wrc_solver_last_error(s)->field, "");
+        assert_string_equal(wrc_solver_last_error(s)->message, "");
+        assert_true(isnan(wrc_solver_last_error(s)->value));
+    }
     wrc_solver_destroy(s);
     wrc_solver_destroy(NULL);
     assert_null(wrc_solver_last_error(NULL));
