@@ -155,15 +155,18 @@ void wrc_solver_destroy(wrc_solver *h)
     free_handle(h);
 }
 
-wrc_status wrc_solve(wrc_solver *h, const wrc_contact *contacts, size_t n, wrc_result *results,
-                     const wrc_cells *cells)
+#if defined(__GNUC__)
+#define WRC_SOLVER_COLD __attribute__((noinline, cold))
+#else
+#define WRC_SOLVER_COLD
+#endif
+
+/* The arguments wrc_solve refuses, with the handle's error: WRC_OK where none. Out of
+ * line, as the fast test's loop below, so that a call that passes keeps a short path. */
+static WRC_SOLVER_COLD wrc_status refused_arguments(wrc_solver *h, const wrc_contact *contacts,
+                                                    size_t n, const wrc_result *results,
+                                                    const wrc_cells *cells)
 {
-    if (!h)
-        return WRC_NULL_POINTER;
-    /* only a failure writes h->error (wrc__fail: status, field, value, message), so a
-     * handle whose last call succeeded has it clear already */
-    if (h->error.status != WRC_OK || h->error.field[0] || h->error.message[0])
-        wrc__clear_error(&h->error);
     if (!contacts || !results)
         return wrc__fail(&h->error, WRC_NULL_POINTER, contacts ? "results" : "contacts", NAN,
                          "wrc_solve: %s is NULL", contacts ? "results" : "contacts");
@@ -174,17 +177,39 @@ wrc_status wrc_solve(wrc_solver *h, const wrc_contact *contacts, size_t n, wrc_r
                          "the %s backend gives no per-cell output (wrc_backend_info.cells): use "
                          "one that does for plots",
                          h->ops->name);
-    /* Everything is checked before anything is written, so a failure leaves no half batch:
-     * here the fast test over the batch (in AVX2 lanes where the kernel is AVX2), unless
-     * the backend checks it itself (caps.validates); a contact the test refuses gets the
-     * checks that name the field (it may still pass them). */
-    for (size_t k = 0; !h->ops->caps.validates &&
-                       (k = wrc__first_refused_by(&h->cfg, contacts, k, n)) < n;
-         k++) {
+    return WRC_OK;
+}
+
+/* Everything is checked before anything is written, so a failure leaves no half batch:
+ * here the fast test over the batch (in AVX2 lanes where the kernel is AVX2), for a
+ * backend that does not check it itself (caps.validates); a contact the test refuses gets
+ * the checks that name the field (it may still pass them). */
+static WRC_SOLVER_COLD wrc_status refused_contact(wrc_solver *h, const wrc_contact *contacts,
+                                                  size_t n)
+{
+    for (size_t k = 0; (k = wrc__first_refused_by(&h->cfg, contacts, k, n)) < n; k++) {
         wrc_status s = wrc__validate_contact_detailed(&h->cfg, &contacts[k], k, &h->error);
         if (s)
             return s;
     }
+    return WRC_OK;
+}
+
+wrc_status wrc_solve(wrc_solver *h, const wrc_contact *contacts, size_t n, wrc_result *results,
+                     const wrc_cells *cells)
+{
+    if (!h)
+        return WRC_NULL_POINTER;
+    /* only a failure writes h->error (wrc__fail: status, field, value, message), so a
+     * handle whose last call succeeded has it clear already */
+    if (h->error.status != WRC_OK || h->error.field[0] || h->error.message[0])
+        wrc__clear_error(&h->error);
+    wrc_status s;
+    if ((!contacts || !results || n == 0 || cells) &&
+        (s = refused_arguments(h, contacts, n, results, cells)))
+        return s;
+    if (!h->ops->caps.validates && (s = refused_contact(h, contacts, n)))
+        return s;
     return h->ops->solve(h->state, &h->cfg, contacts, n, results, cells, &h->error);
 }
 
