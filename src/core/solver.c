@@ -157,12 +157,15 @@ void wrc_solver_destroy(wrc_solver *h)
 
 #if defined(__GNUC__)
 #define WRC_SOLVER_COLD __attribute__((noinline, cold))
+#define WRC_SOLVER_NOINLINE __attribute__((noinline))
 #else
 #define WRC_SOLVER_COLD
+#define WRC_SOLVER_NOINLINE
 #endif
 
 /* The arguments wrc_solve refuses, with the handle's error: WRC_OK where none. Out of
- * line, as the fast test's loop below, so that a call that passes keeps a short path. */
+ * line (and cold), as the fast test's loop below, so that a call that passes keeps a short
+ * path. */
 static WRC_SOLVER_COLD wrc_status refused_arguments(wrc_solver *h, const wrc_contact *contacts,
                                                     size_t n, const wrc_result *results,
                                                     const wrc_cells *cells)
@@ -183,8 +186,9 @@ static WRC_SOLVER_COLD wrc_status refused_arguments(wrc_solver *h, const wrc_con
 /* Everything is checked before anything is written, so a failure leaves no half batch:
  * here the fast test over the batch (in AVX2 lanes where the kernel is AVX2), for a
  * backend that does not check it itself (caps.validates); a contact the test refuses gets
- * the checks that name the field (it may still pass them). */
-static WRC_SOLVER_COLD wrc_status refused_contact(wrc_solver *h, const wrc_contact *contacts,
+ * the checks that name the field (it may still pass them). Out of line (not cold: every
+ * call on such a backend takes it). */
+static WRC_SOLVER_NOINLINE wrc_status refused_contact(wrc_solver *h, const wrc_contact *contacts,
                                                   size_t n)
 {
     for (size_t k = 0; (k = wrc__first_refused_by(&h->cfg, contacts, k, n)) < n; k++) {
