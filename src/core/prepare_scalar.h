@@ -208,7 +208,7 @@ static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g
 /* v computed at this point of the program, not sunk by the compiler past the branches that
  * follow (gcc moves a value's computation to where it is first used): an empty asm that
  * takes and gives it in a vector register. */
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#if defined(__GNUC__) && defined(__SSE2__) && (defined(__x86_64__) || defined(__i386__))
 #define WRC_COMPUTED_HERE(v) __asm__ volatile("" : "+x"(v))
 #else
 #define WRC_COMPUTED_HERE(v) ((void)0)
