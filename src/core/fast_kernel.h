@@ -224,9 +224,12 @@ typedef V VT;
 #endif
 
 /* A call of one contact whose rows fit in U <= 3 vectors (no row with f = 0): its groups
- * (2 vectors, then the third alone: as a vector of half the width where its rows fit
- * in one, `half`) with pass 1 in registers, no lane arrays and no padding copies, the
- * rows' sums in row order straight to the result, as wrc__finish_rows() sums them.
+ * (the third vector alone, as a vector of half the width where its rows fit in one,
+ * `half`; then the first 2) with pass 1 in registers, no lane arrays and no padding
+ * copies, the rows' sums in row order straight to the result, as wrc__finish_rows()
+ * sums them. The lone vector runs first: its slipping cells' divisions (the last cells,
+ * mostly) and its sums then overlap the 2-vector group's cells, and only that group's
+ * divisions are left at the end (-2.5 % in double on Zen 1, against it last).
  * (All 3 vectors in one cell loop, their constants reloaded from memory at each cell so
  * that px, py and the sums fit in the 16 registers, measured 2.5 % slower in double on
  * Zen 1: a 256-bit load is two there.) */
@@ -239,14 +242,14 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
     /* the lanes of the last full-width vector that hold rows */
     const int last = half ? full : VANY(VGT(VLOADU(sqt + (U - 1) * VW), VSET1(0)));
     ONE_SUMS o;
-    WRC_CAT(NAME, _one_group_v)(cfg, p, 0, nv > 1 ? 2 : 1, nv < 3 ? last : full, o);
-    if (nv == 3)
-        WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, o);
 #if HVW < VW
     if (half)
         WRC_CAT(NAME, _one_group_hv)(cfg, p, nv * VW, 1,
                                      HVANY(HVGT(HVLOADU(sqt + nv * VW), HVSET1(0))), o);
 #endif
+    if (nv == 3)
+        WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, o);
+    WRC_CAT(NAME, _one_group_v)(cfg, p, 0, nv > 1 ? 2 : 1, nv < 3 ? last : full, o);
     REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
     for (int r = 0; r < cfg->grid_y; r++) {
         fx += o[0][r];
