@@ -227,9 +227,11 @@ typedef V VT;
  * (the third vector alone, as a vector of half the width where its rows fit in one,
  * `half`; then the first 2) with pass 1 in registers, no lane arrays and no padding
  * copies, the rows' sums in row order straight to the result, as wrc__finish_rows()
- * sums them. The lone vector runs first: its slipping cells' divisions (the last cells,
- * mostly) and its sums then overlap the 2-vector group's cells, and only that group's
- * divisions are left at the end (-2.5 % in double on Zen 1, against it last).
+ * sums them. The lone vector's cells run first, its trailing edge and sums only after
+ * the 2-vector group's cells: its slipping cells' divisions (the last cells, mostly)
+ * then overlap that group's cells, and its own end overlaps that group's last
+ * divisions (on Zen 1, -2.5 % in double against the lone vector whole and last, and
+ * -2 % in double, -2.5 % in float against it whole and first).
  * (All 3 vectors in one cell loop, their constants reloaded from memory at each cell so
  * that px, py and the sums fit in the 16 registers, measured 2.5 % slower in double on
  * Zen 1: a 256-bit load is two there.) */
@@ -242,14 +244,27 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
     /* the lanes of the last full-width vector that hold rows */
     const int last = half ? full : VANY(VGT(VLOADU(sqt + (U - 1) * VW), VSET1(0)));
     ONE_SUMS o;
+    WRC_CAT(NAME, _one_state_v) two, lone;
+#if HVW < VW
+    WRC_CAT(NAME, _one_state_hv) lone_half;
+#endif
+    const int u2 = nv > 1 ? 2 : 1;
+    if (nv == 3)
+        WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, &lone);
 #if HVW < VW
     if (half)
         WRC_CAT(NAME, _one_group_hv)(cfg, p, nv * VW, 1,
-                                     HVANY(HVGT(HVLOADU(sqt + nv * VW), HVSET1(0))), o);
+                                     HVANY(HVGT(HVLOADU(sqt + nv * VW), HVSET1(0))),
+                                     &lone_half);
 #endif
+    WRC_CAT(NAME, _one_group_v)(cfg, p, 0, u2, nv < 3 ? last : full, &two);
     if (nv == 3)
-        WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, o);
-    WRC_CAT(NAME, _one_group_v)(cfg, p, 0, nv > 1 ? 2 : 1, nv < 3 ? last : full, o);
+        WRC_CAT(NAME, _one_finish_v)(cfg, p, 2 * VW, 1, &lone, o);
+#if HVW < VW
+    if (half)
+        WRC_CAT(NAME, _one_finish_hv)(cfg, p, nv * VW, 1, &lone_half, o);
+#endif
+    WRC_CAT(NAME, _one_finish_v)(cfg, p, 0, u2, &two, o);
     REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
     for (int r = 0; r < cfg->grid_y; r++) {
         fx += o[0][r];

@@ -10,11 +10,21 @@
 #define O_SUMS WRC_CAT(NAME, WRC_CAT(_one_sums, OSFX))
 #define O_SLIP WRC_CAT(NAME, WRC_CAT(_one_slip, OSFX))
 #define O_GROUP WRC_CAT(NAME, WRC_CAT(_one_group, OSFX))
+#define O_STATE WRC_CAT(NAME, WRC_CAT(_one_state, OSFX))
+#define O_FINISH WRC_CAT(NAME, WRC_CAT(_one_finish, OSFX))
 
 /* A vector of one contact's rows: its constants, Sum S_j and slip count. */
 typedef struct {
     OT dxcx, dxcy, dxcsay, rb, rb2, sfy2, nslip;
 } O_VEC;
+
+/* A group's state after its cells, for O_FINISH: its vectors, p, the sums S_j, and the
+ * cells at which every row slipped. */
+typedef struct {
+    O_VEC m[2];
+    OT px[2], py[2], sfx[2], sfy[2];
+    int all_slip;
+} O_STATE;
 
 /* Pass 1 for U vectors of contact p's rows from row r0, lane by lane the operations of
  * PASS1_ROWS (the lanes past the rows read the tables' zero padding: h = 0, no slip). */
@@ -85,21 +95,22 @@ static inline __attribute__((always_inline)) OT O_SLIP(OT rb, OT cb, OT m2, OT s
 }
 
 /* U vectors (U <= 2, a constant at each call) from row r0 of a call of one contact with
- * no row of f = 0, in one cell loop: pass 1 without the lane arrays, the rows' sums to o.
- * Lane by lane the operations of GROUP_FN, so the bits are the general path's. `last`:
+ * no row of f = 0, in one cell loop: pass 1 without the lane arrays, the state after the
+ * cells to st (O_FINISH then adds the trailing edge and forms the rows' sums). Lane by
+ * lane the operations of GROUP_FN, so the bits are the general path's. `last`:
  * the lanes of the last vector that hold rows (its lanes past them never slip; its k
  * there is left unspecified, never summed). One function of about 85 lines, as GROUP_FN:
  * the cell loop and its accumulators, which must stay in registers from the first cell
  * to the last. */
 static inline __attribute__((always_inline)) void
 O_GROUP(const wrc_config *cfg, const wrc_prepared *p, int r0, const int U, int last,
-        ONE_SUMS o)
+        O_STATE *st)
 {
     const int m0 = cfg->grid_x, parabolic = cfg->bound == WRC_BOUND_PARABOLIC;
     const REAL *xct = LANE_TABLES(cfg->tables)->xc;
     const REAL *cbt = LANE_TABLES(cfg->tables)->cb[parabolic];
     const REAL *cb2t = LANE_TABLES(cfg->tables)->cb2[parabolic];
-    O_VEC mem[2], *m = mem;
+    O_VEC *m = st->m;
     OT px[2], py[2], sfx[2], sfy[2];
     const OT zero = OP(SET1)(0), one = OP(SET1)(1);
     int all_slip = 0; /* cells at which every row slips */
@@ -161,8 +172,27 @@ O_GROUP(const wrc_config *cfg, const wrc_prepared *p, int r0, const int U, int l
             m[u].sfy2 = OP(ADD)(m[u].sfy2, sfy[u]);
         }
     }
-    /* the trailing edge: no traction, slipping where h != 0 */
-    const OT xc = OP(SET1)(xct[m0 - 1]);
+    WRC_UNROLLED
+    for (int u = 0; u < U; u++) {
+        st->px[u] = px[u];
+        st->py[u] = py[u];
+        st->sfx[u] = sfx[u];
+        st->sfy[u] = sfy[u];
+    }
+    st->all_slip = all_slip;
+}
+
+/* The end of O_GROUP's group, apart so that another group's cells can run between: the
+ * trailing edge (no traction, slipping where h != 0) and the rows' sums to o. */
+static inline __attribute__((always_inline)) void
+O_FINISH(const wrc_config *cfg, const wrc_prepared *p, int r0, const int U, O_STATE *st,
+         ONE_SUMS o)
+{
+    const int m0 = cfg->grid_x;
+    const OT xc = OP(SET1)(LANE_TABLES(cfg->tables)->xc[m0 - 1]);
+    const OT zero = OP(SET1)(0), one = OP(SET1)(1);
+    O_VEC *m = st->m;
+    const OT *px = st->px, *py = st->py;
     WRC_UNROLLED
     for (int u = 0; u < U; u++) {
         OT hx = OP(SUB)(px[u], m[u].dxcx);
@@ -170,10 +200,12 @@ O_GROUP(const wrc_config *cfg, const wrc_prepared *p, int r0, const int U, int l
         OT m2 = OP(FMADD)(hx, hx, OP(MUL)(hy, hy));
         m[u].nslip = OP(ADD)(m[u].nslip, OP(AND)(OP(GT)(m2, zero), one));
     }
-    O_SUMS(cfg, p, r0, U, sfx, sfy, m, all_slip, o);
+    O_SUMS(cfg, p, r0, U, st->sfx, st->sfy, m, st->all_slip, o);
 }
 
 #undef O_GROUP
+#undef O_STATE
+#undef O_FINISH
 #undef O_SLIP
 #undef O_SUMS
 #undef O_ROWS
