@@ -223,15 +223,16 @@ typedef V VT;
 #include "fast_one.h"
 #endif
 
-/* A call of one contact whose rows fit in U <= 3 vectors (no row with f = 0): its groups
- * (the third vector alone, as a vector of half the width where its rows fit in one,
- * `half`; then the first 2) with pass 1 in registers, no lane arrays and no padding
- * copies, the rows' sums in row order straight to the result, as wrc__finish_rows()
- * sums them. The lone vector's cells run first, its trailing edge and sums only after
- * the 2-vector group's cells: its slipping cells' divisions (the last cells, mostly)
- * then overlap that group's cells, and its own end overlaps that group's last
- * divisions (on Zen 1, -2.5 % in double against the lone vector whole and last, and
- * -2 % in double, -2.5 % in float against it whole and first).
+/* A call of one contact whose rows fit in U <= 3 vectors (no row with f = 0): each
+ * vector a group of its own (the third as a vector of half the width where its rows fit
+ * in one, `half`), with pass 1 in registers, no lane arrays and no padding copies, the
+ * rows' sums in row order straight to the result, as wrc__finish_rows() sums them. The
+ * third vector's cells run first, then the others', and only then each group's
+ * trailing edge and sums (O_FINISH): each group's divisions at its slipping cells (the
+ * last cells, mostly) then overlap the next group's cells, and the last group's the
+ * others' ends. On Zen 1, 10x10 in double, the kernel alone: 155.5 ns with the first two
+ * vectors as one group of 2 and the third after them, 151.5 with the third first, 148.5
+ * with the ends after all the cells, 146 as groups of 1 (alternately, 5 rounds).
  * (All 3 vectors in one cell loop, their constants reloaded from memory at each cell so
  * that px, py and the sums fit in the 16 registers, measured 2.5 % slower in double on
  * Zen 1: a 256-bit load is two there.) */
@@ -244,27 +245,31 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
     /* the lanes of the last full-width vector that hold rows */
     const int last = half ? full : VANY(VGT(VLOADU(sqt + (U - 1) * VW), VSET1(0)));
     ONE_SUMS o;
-    WRC_CAT(NAME, _one_state_v) two, lone;
+    WRC_CAT(NAME, _one_state_v) st[3];
 #if HVW < VW
     WRC_CAT(NAME, _one_state_hv) lone_half;
 #endif
-    const int u2 = nv > 1 ? 2 : 1;
+    const int before = nv == 3 ? 2 : nv; /* the vectors after the lone one */
     if (nv == 3)
-        WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, &lone);
+        WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, &st[2]);
 #if HVW < VW
     if (half)
         WRC_CAT(NAME, _one_group_hv)(cfg, p, nv * VW, 1,
                                      HVANY(HVGT(HVLOADU(sqt + nv * VW), HVSET1(0))),
                                      &lone_half);
 #endif
-    WRC_CAT(NAME, _one_group_v)(cfg, p, 0, u2, nv < 3 ? last : full, &two);
+    WRC_UNROLLED
+    for (int v = 0; v < before; v++)
+        WRC_CAT(NAME, _one_group_v)(cfg, p, v * VW, 1, v == nv - 1 ? last : full, &st[v]);
     if (nv == 3)
-        WRC_CAT(NAME, _one_finish_v)(cfg, p, 2 * VW, 1, &lone, o);
+        WRC_CAT(NAME, _one_finish_v)(cfg, p, 2 * VW, 1, &st[2], o);
 #if HVW < VW
     if (half)
         WRC_CAT(NAME, _one_finish_hv)(cfg, p, nv * VW, 1, &lone_half, o);
 #endif
-    WRC_CAT(NAME, _one_finish_v)(cfg, p, 0, u2, &two, o);
+    WRC_UNROLLED
+    for (int v = 0; v < before; v++)
+        WRC_CAT(NAME, _one_finish_v)(cfg, p, v * VW, 1, &st[v], o);
     REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
     for (int r = 0; r < cfg->grid_y; r++) {
         fx += o[0][r];
