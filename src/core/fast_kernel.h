@@ -250,6 +250,8 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
     WRC_CAT(NAME, _one_state_hv) lone_half;
 #endif
     const int before = nv == 3 ? 2 : nv; /* the vectors after the lone one */
+    /* 2 vectors and no third: one group of 2 (as groups of 1, 3 % slower at 8x8) */
+    const int pair = U == 2 && !half, groups = pair ? 1 : before;
     if (nv == 3)
         WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, &st[2]);
 #if HVW < VW
@@ -259,8 +261,9 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
                                      &lone_half);
 #endif
     WRC_UNROLLED
-    for (int v = 0; v < before; v++)
-        WRC_CAT(NAME, _one_group_v)(cfg, p, v * VW, 1, v == nv - 1 ? last : full, &st[v]);
+    for (int v = 0; v < groups; v++)
+        WRC_CAT(NAME, _one_group_v)(cfg, p, v * VW, pair ? 2 : 1, v == nv - 1 || pair ? last : full,
+                                    &st[v]);
     if (nv == 3)
         WRC_CAT(NAME, _one_finish_v)(cfg, p, 2 * VW, 1, &st[2], o);
 #if HVW < VW
@@ -268,8 +271,8 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
         WRC_CAT(NAME, _one_finish_hv)(cfg, p, nv * VW, 1, &lone_half, o);
 #endif
     WRC_UNROLLED
-    for (int v = 0; v < before; v++)
-        WRC_CAT(NAME, _one_finish_v)(cfg, p, v * VW, 1, &st[v], o);
+    for (int v = 0; v < groups; v++)
+        WRC_CAT(NAME, _one_finish_v)(cfg, p, v * VW, pair ? 2 : 1, &st[v], o);
     REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
     for (int r = 0; r < cfg->grid_y; r++) {
         fx += o[0][r];
