@@ -224,15 +224,15 @@ typedef V VT;
 #endif
 
 /* A call of one contact whose rows fit in U <= 3 vectors (no row with f = 0): each
- * vector a group of its own (the third as a vector of half the width where its rows fit
- * in one, `half`), with pass 1 in registers, no lane arrays and no padding copies, the
+ * vector a group of its own (but 2 and no third: one group of 2; the third as a vector
+ * of half the width where its rows fit in one, `half`), with pass 1 in registers, no lane arrays and no padding copies, the
  * rows' sums in row order straight to the result, as wrc__finish_rows() sums them. The
  * third vector's cells run first, then the others', and only then each group's
  * trailing edge and sums (O_FINISH): each group's divisions at its slipping cells (the
  * last cells, mostly) then overlap the next group's cells, and the last group's the
- * others' ends. On Zen 1, 10x10 in double, the kernel alone: 155.5 ns with the first two
- * vectors as one group of 2 and the third after them, 151.5 with the third first, 148.5
- * with the ends after all the cells, 146 as groups of 1 (alternately, 5 rounds).
+ * others' ends. On Zen 1 the kernel alone is 3 to 5 % faster so than with the first two
+ * vectors as one group of 2 and the third after them, each run whole (10x10 double and
+ * float, the code layout held); a whole call is no faster (docs/kernels.md).
  * (All 3 vectors in one cell loop, their constants reloaded from memory at each cell so
  * that px, py and the sums fit in the 16 registers, measured 2.5 % slower in double on
  * Zen 1: a 256-bit load is two there.) */
