@@ -302,8 +302,15 @@ static void one_contact_is_checked_and_prepared_as_the_batch(void **state)
             }
             wrc__prepare(&cfg, &c, &want, &scalar_cache);
             assert_same_bits(&got, &want, (size_t)trial);
+            /* and as the batch path of this handle prepares it: the lanes where it has
+             * them, else the scalar batch (a build or a kernel without AVX2) */
             memset(&got, 0xA5, sizeof got);
-            assert_int_equal(wrc__check_prepare(&cfg, &c, 0, 1, 1, &got, &one_cache), 1);
+            if (wrc__prepare_in_lanes(&cfg)) {
+                assert_int_equal(wrc__check_prepare(&cfg, &c, 0, 1, 1, &got, &one_cache), 1);
+            } else {
+                wrc_checked g;
+                wrc__prepare_validated(&cfg, &c, 1, &g, &got, &one_cache);
+            }
             assert_same_bits(&got, &want, (size_t)trial);
             accepted++;
         }
