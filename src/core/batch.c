@@ -9,7 +9,6 @@
 #include <string.h>
 
 #include "internal.h"
-#include "prepare_lanes.h"
 #include "../theory/exact/exact.h"
 #include "../theory/fastsim2.h"
 
@@ -355,14 +354,7 @@ static wrc_status validate_prepare_first(const wrc_config *cfg, wrc_workspace *w
 static wrc_status solve_one_fast(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *c,
                                  wrc_result *result, wrc_error *err)
 {
-#ifdef WRC_HAVE_AVX2_KERNEL
-    const int passed = cfg->kernel == WRC_KERNEL_AVX2
-                           ? wrc__check_prepare_one_avx2(cfg, c, ws->prep, &ws->kalker)
-                           : wrc__check_prepare_single(cfg, c, ws->prep, &ws->kalker);
-#else
-    const int passed = wrc__check_prepare_single(cfg, c, ws->prep, &ws->kalker);
-#endif
-    if (!passed) {
+    if (!wrc__check_prepare_single(cfg, c, ws->prep, &ws->kalker)) {
         wrc_status s = wrc__validate_contact_detailed(cfg, c, 0, err);
         if (s)
             return s;
