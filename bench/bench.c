@@ -177,6 +177,51 @@ int bench_time_solve(wrc_solver *s, const wrc_contact *c, size_t n, wrc_result *
     return 1;
 }
 
+double bench_clock_cost(void)
+{
+    enum { READS = 4096 };
+    double samples[READS];
+    for (int i = 0; i < READS; i++) {
+        double t0 = bench_now();
+        samples[i] = bench_now() - t0;
+    }
+    return bench_quantile(samples, READS, 0.5);
+}
+
+int bench_time_solve_blocks(wrc_solver *s, const wrc_contact *c, size_t n, wrc_result *r,
+                            double seconds, double *median, size_t *block)
+{
+    progress_step();
+    enum { CAP = 1 << 16, MIN_SAMPLES = 5 };
+    double *samples = malloc(CAP * sizeof *samples), one = INFINITY;
+    if (!samples)
+        return 0;
+    for (int w = 0; w < 3; w++) { /* warm caches, threads and devices; the fastest call */
+        double t0 = bench_now();
+        if (wrc_solve(s, c, n, r, NULL) != WRC_OK) {
+            free(samples);
+            return 0;
+        }
+        one = fmin(one, bench_now() - t0);
+    }
+    size_t k = one >= BENCH_BLOCK_S ? 1 : (size_t)ceil(BENCH_BLOCK_S / fmax(one, 1e-9));
+    size_t calls = 0;
+    double start = bench_now();
+    while (calls < CAP && (calls < MIN_SAMPLES || bench_now() - start < seconds)) {
+        double t0 = bench_now();
+        for (size_t i = 0; i < k; i++)
+            if (wrc_solve(s, c, n, r, NULL) != WRC_OK) {
+                free(samples);
+                return 0;
+            }
+        samples[calls++] = (bench_now() - t0) / (double)k;
+    }
+    *median = bench_quantile(samples, calls, 0.5);
+    *block = k;
+    free(samples);
+    return 1;
+}
+
 const char *bench_compiler(void)
 {
 #if defined(__clang__)

@@ -35,6 +35,18 @@ typedef struct bench_timing {
 int bench_time_solve(wrc_solver *s, const wrc_contact *c, size_t n, wrc_result *r,
                      double seconds, size_t min_calls, bench_timing *t);
 
+/* The clock's own cost: the median of an empty interval between two bench_now() reads
+ * (30 to 40 ns on this project's KVM machine, the reads' own cost). */
+double bench_clock_cost(void);
+/* The median seconds of one wrc_solve(solver, c, n) from samples that each time `block`
+ * consecutive calls (block chosen so that a sample spans at least BENCH_BLOCK_S), for
+ * about `seconds`: per-call samples of a short call carry the clock's cost, which is not
+ * the library's. *block is set to the block used; 0 on a failed call or no memory. For
+ * latency distributions (p99.9 of a step) use bench_time_solve(), call by call. */
+#define BENCH_BLOCK_S 5e-6
+int bench_time_solve_blocks(wrc_solver *s, const wrc_contact *c, size_t n, wrc_result *r,
+                            double seconds, double *median, size_t *block);
+
 /* A progress line on standard error while a long run measures (cases done of those
  * announced, time elapsed and left), only when standard error is a terminal: a mode
  * announces its cases as it learns them; each bench_time_solve() is one. Clear it before

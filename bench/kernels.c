@@ -295,11 +295,9 @@ static double time_kernel(wrc_kernel kernel, wrc_precision prec, int grid, const
         return -1;
     }
     *name = wrc_solver_kernel(s);
-    bench_timing t;
     double median = -1;
-    if (bench_time_solve(s, c, n, r, seconds, 5, &t))
-        median = t.median;
-    else
+    size_t block;
+    if (!bench_time_solve_blocks(s, c, n, r, seconds, &median, &block))
         bench_fail("kernels", "%s: %s", *name, wrc_solver_last_error(s)->message);
     wrc_solver_destroy(s);
     return median;
@@ -336,14 +334,16 @@ static double time_kernel_only(wrc_kernel kernel, wrc_precision prec, int grid,
     }
     for (size_t k = 0; k < n; k++)
         wrc__prepare(&cfg, &c[k], &prep[k], &ws.kalker);
-    size_t calls = 0;
+    /* passes in blocks spanning BENCH_BLOCK_S, as bench_time_solve_blocks() times calls */
+    size_t calls = 0, block = n >= 64 ? 1 : (size_t)ceil(BENCH_BLOCK_S / (n * 100e-9));
     double start = bench_now();
     while (calls < CAP && (calls < 5 || bench_now() - start < seconds)) {
         double t0 = bench_now();
-        for (size_t base = 0; base < n; base += ws.chunk)
-            rows(&cfg, prep + base, n - base < ws.chunk ? n - base : ws.chunk, res + base,
-                 ws.scratch);
-        samples[calls++] = bench_now() - t0;
+        for (size_t pass = 0; pass < block; pass++)
+            for (size_t base = 0; base < n; base += ws.chunk)
+                rows(&cfg, prep + base, n - base < ws.chunk ? n - base : ws.chunk,
+                     res + base, ws.scratch);
+        samples[calls++] = (bench_now() - t0) / (double)block;
     }
     median = bench_quantile(samples, calls, 0.5);
     wrc__workspace_free(&ws);
@@ -363,8 +363,11 @@ static void print_limits(const unit_costs *u)
     for (int p = 0; p < 2; p++)
         printf("  %-6s div %.3f ns, sqrt %.3f ns, fma %.3f ns\n", p ? "float" : "double",
                u[p].div * 1e9, u[p].sqrt * 1e9, u[p].fma * 1e9);
-    printf("  scalar: div %.2f ns, cbrt %.2f ns (libm %.2f, the library's %.2f)\n\n",
+    printf("  scalar: div %.2f ns, cbrt %.2f ns (libm %.2f, the library's %.2f)\n",
            u[0].scalar_div * 1e9, u[0].cbrt * 1e9, u[0].libm_cbrt * 1e9, u[0].own_cbrt * 1e9);
+    printf("Each time below is a median over samples of consecutive calls spanning at least "
+           "%.0f us each,\nso that the clock's own cost (here %.1f ns between two reads) "
+           "is not counted in a call's.\n\n", BENCH_BLOCK_S * 1e6, bench_clock_cost() * 1e9);
 }
 
 /* The limits measured again after the table, against those printed before it: on a
@@ -684,11 +687,12 @@ static int fastsim2_beside_fastsim(const bench_args *a, const wrc_contact *c, wr
         double best[2] = {INFINITY, INFINITY};
         for (int round = 0; round < 3 && !rc; round++)
             for (int q = 0; q < 2 && !rc; q++) {
-                bench_timing t;
-                if (!bench_time_solve(s[q], c, ns[k], r, a->seconds, 5, &t))
+                double median;
+                size_t block;
+                if (!bench_time_solve_blocks(s[q], c, ns[k], r, a->seconds, &median, &block))
                     rc = bench_fail("kernels", "%s", wrc_solver_last_error(s[q])->message);
-                else if (t.median < best[q])
-                    best[q] = t.median;
+                else if (median < best[q])
+                    best[q] = median;
             }
         if (!rc)
             printf("  %2zu a call: FASTSIM %7.1f ns/contact, FASTSIM2 %7.1f ns/contact: "
