@@ -223,19 +223,19 @@ typedef V VT;
 #include "fast_one.h"
 #endif
 
-/* A call of one contact whose rows fit in U <= 3 vectors (no row with f = 0): each
- * vector a group of its own (but 2 and no third: one group of 2; the third as a vector
- * of half the width where its rows fit in one, `half`), with pass 1 in registers, no lane arrays and no padding copies, the
- * rows' sums in row order straight to the result, as wrc__finish_rows() sums them. The
- * third vector's cells run first, then the others', and only then each group's
- * trailing edge and sums (O_FINISH): each group's divisions at its slipping cells (the
- * last cells, mostly) then overlap the next group's cells, and the last group's the
- * others' ends. On Zen 1 the kernel alone is 3 to 5 % faster so than with the first two
- * vectors as one group of 2 and the third after them, each run whole (10x10 double and
- * float, the code layout held); a whole call is no faster (docs/kernels.md).
- * (All 3 vectors in one cell loop, their constants reloaded from memory at each cell so
- * that px, py and the sums fit in the 16 registers, measured 2.5 % slower in double on
- * Zen 1: a 256-bit load is two there.) */
+/* A call of one contact whose rows fit in U <= 3 vectors (no row with f = 0): the first
+ * one or two full vectors as one group, the third (as a vector of half the width where
+ * its rows fit in one, `half`) as a group of its own, with pass 1 in registers, no lane
+ * arrays and no padding copies, the rows' sums in row order straight to the result, as
+ * wrc__finish_rows() sums them. The third group's cells run first, then the first
+ * group's, and only then each group's trailing edge and sums (O_FINISH): the third's
+ * divisions at its slipping cells (the last cells, mostly) overlap the first group's
+ * cells. On Zen 1, against each vector a group of its own (the order before, H23): as
+ * fast with one contact repeated, 5 to 8 % faster when the contact changes from call to
+ * call (its slip branches are then not learnt, and this has one group fewer: 10x10 and
+ * 12x12 double, 20x20 float; docs/kernels.md). (All 3 vectors in one cell loop, their
+ * constants reloaded from memory at each cell so that px, py and the sums fit in the 16
+ * registers, measured 2.5 % slower in double on Zen 1: a 256-bit load is two there.) */
 static inline __attribute__((always_inline)) void
 ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int U,
        const int half)
@@ -244,35 +244,28 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
     const int full = (1 << VW) - 1, nv = half ? U - 1 : U; /* vectors of the full width */
     /* the lanes of the last full-width vector that hold rows */
     const int last = half ? full : VANY(VGT(VLOADU(sqt + (U - 1) * VW), VSET1(0)));
+    const int first = nv < 3 ? nv : 2; /* the first group's vectors */
     ONE_SUMS o;
-    WRC_CAT(NAME, _one_state_v) st[3];
+    WRC_CAT(NAME, _one_state_v) st[2];
 #if HVW < VW
     WRC_CAT(NAME, _one_state_hv) lone_half;
 #endif
-    const int before = nv == 3 ? 2 : nv; /* the vectors after the lone one */
-    /* 2 vectors and no third: one group of 2 (as groups of 1, 3 % slower at 8x8) */
-    const int pair = U == 2 && !half, groups = pair ? 1 : before;
     if (nv == 3)
-        WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, &st[2]);
+        WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, &st[1]);
 #if HVW < VW
     if (half)
         WRC_CAT(NAME, _one_group_hv)(cfg, p, nv * VW, 1,
                                      HVANY(HVGT(HVLOADU(sqt + nv * VW), HVSET1(0))),
                                      &lone_half);
 #endif
-    WRC_UNROLLED
-    for (int v = 0; v < groups; v++)
-        WRC_CAT(NAME, _one_group_v)(cfg, p, v * VW, pair ? 2 : 1, v == nv - 1 || pair ? last : full,
-                                    &st[v]);
+    WRC_CAT(NAME, _one_group_v)(cfg, p, 0, first, nv == first ? last : full, &st[0]);
     if (nv == 3)
-        WRC_CAT(NAME, _one_finish_v)(cfg, p, 2 * VW, 1, &st[2], o);
+        WRC_CAT(NAME, _one_finish_v)(cfg, p, 2 * VW, 1, &st[1], o);
 #if HVW < VW
     if (half)
         WRC_CAT(NAME, _one_finish_hv)(cfg, p, nv * VW, 1, &lone_half, o);
 #endif
-    WRC_UNROLLED
-    for (int v = 0; v < groups; v++)
-        WRC_CAT(NAME, _one_finish_v)(cfg, p, v * VW, pair ? 2 : 1, &st[v], o);
+    WRC_CAT(NAME, _one_finish_v)(cfg, p, 0, first, &st[0], o);
     REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
     for (int r = 0; r < cfg->grid_y; r++) {
         fx += o[0][r];

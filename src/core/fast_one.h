@@ -94,8 +94,7 @@ static inline __attribute__((always_inline)) OT O_SLIP(OT rb, OT cb, OT m2, OT s
     return k;
 }
 
-/* U vectors (U <= 2, a constant at each call; fast_kernel.h's ONE_FN passes 1, a group
- * of 2 measured slower there) from row r0 of a call of one contact with
+/* U vectors (U <= 2, a constant at each call) from row r0 of a call of one contact with
  * no row of f = 0, in one cell loop: pass 1 without the lane arrays, the state after the
  * cells to st (O_FINISH then adds the trailing edge and forms the rows' sums). Lane by
  * lane the operations of GROUP_FN, so the bits are the general path's. `last`:
