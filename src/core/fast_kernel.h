@@ -230,10 +230,10 @@ typedef V VT;
  * wrc__finish_rows() sums them. The third group's cells run first, then the first
  * group's, and only then each group's trailing edge and sums (O_FINISH): the third's
  * divisions at its slipping cells (the last cells, mostly) overlap the first group's
- * cells. On Zen 1, against each vector a group of its own (the order before, H23): as
- * fast with one contact repeated, 5 to 8 % faster when the contact changes from call to
- * call (its slip branches are then not learnt, and this has one group fewer: 10x10 and
- * 12x12 double, 20x20 float; docs/kernels.md). (All 3 vectors in one cell loop, their
+ * cells. On Zen 1, against each vector a group of its own (the order before): within 2 %
+ * with one contact repeated, 4 to 10 % faster when the contact changes from call to call
+ * (its slip branches are then not learnt, and this has one group fewer: 10x10 and 12x12
+ * double, 20x20 float; docs/kernels.md). (All 3 vectors in one cell loop, their
  * constants reloaded from memory at each cell so that px, py and the sums fit in the 16
  * registers, measured 2.5 % slower in double on Zen 1: a 256-bit load is two there.) */
 static inline __attribute__((always_inline)) void
