@@ -191,13 +191,19 @@ typedef struct wrc_row_sum {
  * are not set for given semi-axes); then the preparation's own values. */
 typedef struct wrc_checked {
     double A, B;                /* the relative curvatures, eq. (5)-(7) */
-    double cos_theta;           /* |B - A| / (A + B) */
+    double inverse_sum;         /* 1 / (A + B): one division for cos theta, c0^3, abscissa */
+    double cos_theta;           /* |B - A| (1 / (A + B)) */
     double scale_num, scale_den; /* Hertz's scale c0^3 = scale_num / scale_den */
-    double c0_cubed, inverse_c0_cubed; /* scale_num / scale_den and its inverse */
-    double abscissa;                   /* the Hertz table's, sin(theta / 2) */
-    /* the preparation's values between its passes (prepare.c), for every kind */
-    double kalker_g, inverse, root_ab; /* Kalker's g, 1 / (a b h) (G = E / h), sqrt(a b) */
-    int kalker_branch;                 /* Kalker's branch a > b (for Hertz's, from m and n) */
+    double two_young;            /* 2 E (scale_den = 2 E (A + B)) */
+    double c0_cubed, inverse_c0_cubed; /* (num / 2E) (1/(A+B)) and (2E / num) (A+B) */
+    double abscissa;                   /* the Hertz table's, sqrt(min(A, B) / (A + B)) */
+    /* the preparation's values between its passes (prepare.c), for every kind: Kalker's
+     * g, and the flexibilities' factors that come from the ellipse and the material */
+    double kalker_g;
+    double G_over_a;        /* G / a */
+    double spin_factor;     /* G sqrt(a b) / a^2 */
+    double traction_factor; /* 1 / (a b) */
+    int kalker_branch;   /* Kalker's branch a > b (for Hertz's, from m and n) */
 } wrc_checked;
 
 /* Hertz part + reference FASTSIM of one validated contact. */

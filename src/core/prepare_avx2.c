@@ -113,6 +113,7 @@ LANES void load_members(const wrc_contact *const cp[4], size_t at, v4 out[4])
 typedef struct lanes {
     v4 load, young, poisson, shear, friction, xi, eta, phi;
     v4 A, B, cos_theta, num, den; /* curvatures or radii: as contact_verdict's */
+    v4 sum, inverse_sum, two_young; /* A + B, its inverse, 2 E */
     v4 semi_a, semi_b;            /* given semi-axes */
 } lanes;
 
@@ -128,15 +129,15 @@ LANES v4 material_ok(const lanes *l)
     return both(ok, le(vabs(l->phi), WRC_SPIN_MAX));
 }
 
-/* validate.c's inverse_radius: 1/R (0 for an infinite R: 1/R is +-0 there, and B = (1/R_r
- * - 1/R_w) / 2 takes the same bits of either zero where it is in its range), and in *ok
- * whether R is in its range or infinite (validate.c's NaN, which fails B's range test). */
-LANES v4 inverse_radius(v4 r, v4 *ok)
+/* The half curvature 0.5 / R of prepare_scalar.h (0 for an infinite R: +-0 there, and B =
+ * 0.5/R_r - 0.5/R_w takes the same bits of either zero where it is in its range), and in
+ * *ok whether R is in its range or infinite (validate.c's NaN, which fails B's range test). */
+LANES v4 half_curvature(v4 r, v4 *ok)
 {
     const v4 m = vabs(r);
     *ok = _mm256_or_pd(in(m, WRC_RADIUS_MIN, WRC_RADIUS_MAX),
                        _mm256_cmp_pd(m, set1(INFINITY), _CMP_EQ_OQ));
-    return dvd(set1(1.0), r);
+    return dvd(set1(0.5), r);
 }
 
 /* curvatures_in_domain's test for radii, before the curvatures' own range; r: the rolling,
@@ -144,16 +145,16 @@ LANES v4 inverse_radius(v4 r, v4 *ok)
 LANES v4 radii_curvatures(const v4 r[3], lanes *l)
 {
     v4 wheel_ok, rail_ok;
-    const v4 kw = inverse_radius(r[1], &wheel_ok), krail = inverse_radius(r[2], &rail_ok);
-    l->A = mul(set1(0.5), dvd(set1(1.0), r[0]));
-    l->B = mul(set1(0.5), sub(krail, kw));
+    const v4 kw = half_curvature(r[1], &wheel_ok), krail = half_curvature(r[2], &rail_ok);
+    l->A = dvd(set1(0.5), r[0]);
+    l->B = sub(krail, kw);
     /* akr > akw ? akr : akw, as max_pd is */
     const v4 larger = _mm256_max_pd(vabs(krail), vabs(kw));
     /* (a NaN B, which the scalar test refuses by isnan, fails the caller's range test) */
     const v4 ok = both(both(in(r[0], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(r[2], 0.0)),
                        both(wheel_ok, rail_ok));
-    const v4 cancels = _mm256_cmp_pd(mul(set1(2.0), l->B),
-                                     mul(set1(WRC_RADII_CANCELLATION), larger), _CMP_LT_OQ);
+    const v4 cancels =
+        _mm256_cmp_pd(l->B, mul(set1(WRC_RADII_CANCELLATION), larger), _CMP_LT_OQ);
     return _mm256_andnot_pd(cancels, ok);
 }
 
@@ -172,10 +173,12 @@ LANES v4 hertz_verdict(const wrc_contact *const cp[4], int kind, lanes *l)
     }
     ok = both(ok, both(in(l->A, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX),
                        in(l->B, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX)));
-    const v4 sum = add(l->A, l->B);
-    l->cos_theta = dvd(vabs(sub(l->B, l->A)), sum);
+    l->sum = add(l->A, l->B);
+    l->inverse_sum = dvd(set1(1.0), l->sum);
+    l->cos_theta = mul(vabs(sub(l->B, l->A)), l->inverse_sum); /* wrc__cos_theta */
     l->num = mul(mul(set1(3.0), l->load), sub(set1(1.0), mul(l->poisson, l->poisson)));
-    l->den = mul(mul(set1(2.0), l->young), sum);
+    l->two_young = mul(set1(2.0), l->young);
+    l->den = mul(l->two_young, l->sum);
     ok = both(ok, le(l->cos_theta, wrc__cos_theta_kalker_limit));
     ok = both(ok, _mm256_cmp_pd(l->num, mul(set1(WRC_HERTZ_SCALE_HI3), l->den), _CMP_LE_OQ));
     return both(ok, _mm256_cmp_pd(l->num, mul(set1(WRC_HERTZ_SCALE_LO3), l->den), _CMP_GE_OQ));
@@ -290,8 +293,9 @@ static void exact_mn(v4 cos_theta, int want, v4 *m, v4 *n)
  * second, Hertz's coefficients and c0; after the third, the ellipse and what the
  * flexibilities divide by (prepare.c's ellipses()). */
 typedef struct ellipse_lanes {
-    v4 a, b, kalker_g, inverse, root_ab; /* root_ab: sqrt(a b) */
-    v4 branch;                           /* Kalker's branch: prepare.c's kalker_branch */
+    v4 a, b, kalker_g;
+    v4 G_over_a, spin_factor, traction_factor; /* as wrc_checked's */
+    v4 branch;                                 /* Kalker's branch: prepare.c's kalker_branch */
 } ellipse_lanes;
 /* The members the last pass reads, as prepare.c's flexibilities() forms them first. */
 typedef struct material_lanes {
@@ -335,20 +339,29 @@ LANES void hertz_coefficients(const wrc_config *cfg, group_state *s)
         table_mn(s->table_at, s->table_w, &s->m, &s->n);
 }
 
+/* prepare_scalar.h's wrc__ellipse_factors. */
+LANES void ellipse_factors(const group_state *s, v4 q, v4 minor, v4 root_mn, v4 r,
+                           ellipse_lanes *e)
+{
+    const v4 hq = mul(s->h, q), G_over_a_c0 = mul(mul(s->mat.modulus, minor), q);
+    e->G_over_a = mul(G_over_a_c0, r);
+    e->spin_factor = mul(mul(mul(G_over_a_c0, root_mn), mul(minor, hq)), r);
+    e->traction_factor = mul(hq, mul(r, r));
+}
+
 /* Hertz's ellipse and what the flexibilities divide by, from m, n and c0. */
 LANES void hertz_ellipses(group_state *s)
 {
     const v4 m = s->m, n = s->n, c0 = s->c0;
     const v4 mn = mul(m, n);
-    const v4 inverse_mnh = dvd(set1(1.0), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
+    const v4 q = dvd(set1(1.0), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
     s->e.kalker_g = dvd(n, m);
     s->e.branch = pick(s->major_along_x, _mm256_cmp_pd(m, n, _CMP_GT_OQ),
                        _mm256_cmp_pd(n, m, _CMP_GT_OQ));
-    const v4 inverse_c0 = mul(mul(c0, c0), s->inverse_c0_cubed);
+    const v4 minor = pick(s->major_along_x, n, m);
     s->e.a = mul(pick(s->major_along_x, m, n), c0);
-    s->e.b = mul(pick(s->major_along_x, n, m), c0);
-    s->e.inverse = mul(mul(inverse_mnh, inverse_c0), inverse_c0);
-    s->e.root_ab = mul(root_mn, c0);
+    s->e.b = mul(minor, c0);
+    ellipse_factors(s, q, minor, root_mn, mul(mul(c0, c0), s->inverse_c0_cubed), &s->e);
 }
 
 LANES void semi_axes_ellipses(const lanes *l, group_state *s)
@@ -359,8 +372,7 @@ LANES void semi_axes_ellipses(const lanes *l, group_state *s)
     s->e.kalker_g = dvd(pick(a_le_b, a, b), pick(a_le_b, b, a)); /* wrc__kalker_g */
     s->e.branch = _mm256_cmp_pd(a, b, _CMP_GT_OQ);
     const v4 ab = mul(a, b);
-    s->e.inverse = dvd(set1(1.0), mul(ab, s->h));
-    s->e.root_ab = _mm256_sqrt_pd(ab);
+    ellipse_factors(s, dvd(set1(1.0), mul(ab, s->h)), b, _mm256_sqrt_pd(ab), set1(1.0), &s->e);
 }
 
 /* The material members of the group's contacts. */
@@ -443,14 +455,12 @@ LANES void flexibilities(const group_state *s, const v4 c[3], double inverse_sum
 {
     const ellipse_lanes *e = &s->e;
     const material_lanes *l = &s->mat;
-    const v4 inv_ab = mul(e->inverse, s->h), inv_a = mul(e->b, inv_ab);
-    const v4 G_over_a = mul(mul(l->modulus, e->b), e->inverse);
     out[0] = e->a;
     out[1] = e->b;
-    out[2] = mul(mul(l->friction_load, inv_ab), set1(inverse_sum));
-    out[3] = mul(mul(mul(l->xi, set1(3.0 / 8.0)), c[0]), G_over_a);
-    out[4] = mul(mul(mul(l->eta, set1(3.0 / 8.0)), c[1]), G_over_a);
-    out[5] = mul(mul(mul(mul(mul(l->phi, set1(4.0 / M_PI)), c[2]), G_over_a), e->root_ab), inv_a);
+    out[2] = mul(mul(l->friction_load, set1(inverse_sum)), e->traction_factor);
+    out[3] = mul(mul(mul(l->xi, set1(3.0 / 8.0)), c[0]), e->G_over_a);
+    out[4] = mul(mul(mul(l->eta, set1(3.0 / 8.0)), c[1]), e->G_over_a);
+    out[5] = mul(mul(mul(l->phi, set1(4.0 / M_PI)), c[2]), e->spin_factor);
     out[6] = c[0];
     out[7] = c[1];
     out[8] = c[2];
@@ -528,11 +538,12 @@ LANES int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
         if (semi) {
             semi_axes_ellipses(l, s);
         } else {
-            s->c0_cubed = dvd(l->num, l->den);
-            s->inverse_c0_cubed = dvd(l->den, l->num);
+            /* prepare_scalar.h's wrc__hertz_inputs */
+            s->c0_cubed = mul(dvd(l->num, l->two_young), l->inverse_sum);
+            s->inverse_c0_cubed = mul(dvd(l->two_young, l->num), l->sum);
             s->at = cfg->hertz_mode == WRC_HERTZ_EXACT
                         ? l->cos_theta
-                        : _mm256_sqrt_pd(mul(set1(0.5), sub(set1(1.0), l->cos_theta)));
+                        : _mm256_sqrt_pd(mul(_mm256_min_pd(l->A, l->B), l->inverse_sum));
             /* the major axis lies along the direction of the smaller relative curvature */
             s->major_along_x = _mm256_cmp_pd(l->A, l->B, _CMP_LE_OQ);
         }

@@ -55,14 +55,17 @@ static inline int wrc__curvatures_in_domain(const wrc_geometry *g, double *A, do
         *A = g->curvature_a;
         *B = g->curvature_b;
     } else {
-        const double kw = 1.0 / g->wheel_radius, krail = 1.0 / g->rail_radius;
-        *A = 0.5 * (1.0 / g->rolling_radius);
-        *B = 0.5 * (krail - kw);
+        /* half curvatures, 0.5 / R: the bits of 0.5 (1 / R) (a power of 2 scales exactly;
+         * R in range keeps every value normal), one multiplication fewer on the chain */
+        const double kw = 0.5 / g->wheel_radius, krail = 0.5 / g->rail_radius;
+        *A = 0.5 / g->rolling_radius;
+        *B = krail - kw; /* = 0.5 (1/R_r - 1/R_w) exactly */
         double larger = fabs(krail) > fabs(kw) ? fabs(krail) : fabs(kw);
+        /* validate.c's 2 B < C max(|1/R|) with both sides halved: the same verdict */
         if (g->kind != WRC_GEOMETRY_RADII ||
             !wrc__in(g->rolling_radius, WRC_RADIUS_MIN, WRC_RADIUS_MAX) ||
             !wrc__radius_ok(g->wheel_radius) || !wrc__radius_ok(g->rail_radius) ||
-            !(g->rail_radius > 0.0) || isnan(*B) || 2.0 * *B < WRC_RADII_CANCELLATION * larger)
+            !(g->rail_radius > 0.0) || isnan(*B) || *B < WRC_RADII_CANCELLATION * larger)
             return 0;
     }
     return wrc__in(*A, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX) &&
@@ -92,15 +95,43 @@ static inline int wrc__semi_axes_in_domain(const wrc_contact *c)
            wrc__in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX);
 }
 
+/* cos theta = |B - A| / (A + B) as |B - A| (1 / (A + B)), 1 / (A + B) shared with c0^3
+ * and the table's abscissa: within 1.5 ulp of the quotient (two roundings of at most half
+ * an ulp each, 1/(A+B)'s entering once), against half an ulp for the division. The fast
+ * test, validate.c's detailed check and wrc_hertz() all take it from here, so that their
+ * verdicts and values agree bit for bit. */
+static inline double wrc__cos_theta(double A, double B, double inverse_sum)
+{
+    return fabs(B - A) * inverse_sum;
+}
+
+/* The Hertz table's abscissa sin(theta / 2) = sqrt((1 - cos theta) / 2) =
+ * sqrt(min(A, B) / (A + B)) (1 - |B - A|/(A + B) = 2 min(A, B)/(A + B)): no 1 - cos chain,
+ * and no cancellation for small theta. Its error: min(A, B) exact, the product's and the
+ * square root's roundings and 1/(A+B)'s half ulp halved by the root: within 1.25 ulp. */
+static inline double wrc__table_abscissa_of(double A, double B, double inverse_sum)
+{
+    return sqrt((A < B ? A : B) * inverse_sum);
+}
+
 /* For curvatures or radii: A, B, cos theta and c0^3's numerator and denominator into *g
- * (whatever the verdict), and whether the geometry's part of the test passes. */
+ * (whatever the verdict), and whether the geometry's part of the test passes
+ * (wrc__hertz_values); wrc__hertz_sums: the same from A and B. */
+static inline void wrc__hertz_sums(const wrc_contact *c, wrc_checked *g)
+{
+    const double sum = g->A + g->B;
+    g->inverse_sum = 1.0 / sum; /* the one division on A + B (cos theta, c0^3, abscissa) */
+    g->cos_theta = wrc__cos_theta(g->A, g->B, g->inverse_sum);
+    /* check_hertz_scale's c0^3 = num / den */
+    g->scale_num = 3.0 * c->load * (1.0 - c->poisson * c->poisson);
+    g->two_young = 2.0 * c->young;
+    g->scale_den = g->two_young * sum;
+}
+
 static inline int wrc__hertz_values(const wrc_contact *c, wrc_checked *g)
 {
     const int ok = wrc__curvatures_in_domain(&c->geometry, &g->A, &g->B);
-    g->cos_theta = fabs(g->B - g->A) / (g->A + g->B);
-    /* check_hertz_scale's c0^3 = num / den */
-    g->scale_num = 3.0 * c->load * (1.0 - c->poisson * c->poisson);
-    g->scale_den = 2.0 * c->young * (g->A + g->B);
+    wrc__hertz_sums(c, g);
     return ok;
 }
 
@@ -126,9 +157,13 @@ static inline void wrc__hertz_inputs(const wrc_contact *c, wrc_checked *g)
 {
     if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES)
         return;
-    g->c0_cubed = g->scale_num / g->scale_den;
-    g->inverse_c0_cubed = g->scale_den / g->scale_num;
-    g->abscissa = wrc__hertz_table_abscissa(g->cos_theta);
+    /* c0^3 = (num / 2E) (1 / (A + B)) and its inverse (2E / num) (A + B): their divisions
+     * on the material alone, which the processor starts as soon as it has the contact;
+     * each within 1.5 ulp of num / den and den / num (two roundings; 1/(A+B)'s error in
+     * the first) */
+    g->c0_cubed = (g->scale_num / g->two_young) * g->inverse_sum;
+    g->inverse_c0_cubed = (g->two_young / g->scale_num) * (g->A + g->B);
+    g->abscissa = wrc__table_abscissa_of(g->A, g->B, g->inverse_sum);
 }
 
 /* ---- the preparation ----------------------------------------------------------------- */
@@ -138,22 +173,35 @@ static inline double wrc__shear_divisor(const wrc_contact *c)
     return c->shear > 0.0 ? 1.0 : 2.0 * (1.0 + c->poisson);
 }
 
-/* The ellipse of a contact (as given, or Hertz's) and what the flexibilities divide by:
- * Kalker's g, 1 / (a b h) and sqrt(a b). For Hertz's ellipse they are taken from m and n,
- * which the table gives before the cube root is done (a/b = m/n: g = n/m), so that the
- * contact's divisions do not wait on its cube root. */
+/* The flexibilities' factors of an ellipse a = m' c0 by b = n' c0 (given semi-axes: m' = a,
+ * n' = b, c0 = 1), with q = 1 / (m' n' h) (G = G_num / h) and r = 1 / c0: G / a = G_num n' q
+ * r, G sqrt(a b) / a^2 = (G_num n' q) sqrt(m' n') (n' h q) r and 1 / (a b) = h q r^2, so
+ * that the cube root's chain ends in a multiplication or two. */
+static inline void wrc__ellipse_factors(double G_num, double h, double q, double minor,
+                                        double root_mn, double r, wrc_checked *g)
+{
+    const double hq = h * q, G_over_a_c0 = G_num * minor * q;
+    g->G_over_a = G_over_a_c0 * r;
+    g->spin_factor = G_over_a_c0 * root_mn * (minor * hq) * r;
+    g->traction_factor = hq * (r * r);
+}
+
+/* The ellipse of a contact (as given, or Hertz's), Kalker's g and branch, and the
+ * flexibilities' factors. For Hertz's ellipse g, 1 / (m n h) and sqrt(m n) are taken
+ * from the table's m and n (a/b = m/n: g = n/m), so that they do not wait on the cube
+ * root; 1 / c0 = c0^2 (1 / c0^3), no division. */
 static inline void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g,
                                 wrc_prepared *p)
 {
     const double h = wrc__shear_divisor(c);
+    const double G_num = c->shear > 0.0 ? c->shear : c->young; /* G = G_num / h */
     if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
         const double a = c->geometry.semi_axis_a, b = c->geometry.semi_axis_b;
         p->a = a;
         p->b = b;
         g->kalker_g = wrc__kalker_g(a, b);
         g->kalker_branch = a > b;
-        g->inverse = 1.0 / (a * b * h);
-        g->root_ab = sqrt(a * b);
+        wrc__ellipse_factors(G_num, h, 1.0 / (a * b * h), b, sqrt(a * b), 1.0, g);
         return;
     }
     double m, nn, r;
@@ -161,19 +209,18 @@ static inline void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc
         wrc__hertz_exact_cos(g->cos_theta, &m, &nn, &r, NULL);
     else
         wrc__hertz_table_at_valid(g->abscissa, &m, &nn, &r);
-    const double inverse_mnh = 1.0 / (m * nn * h), root_mn = sqrt(m * nn);
+    const double q = 1.0 / (m * nn * h), root_mn = sqrt(m * nn);
     g->kalker_g = nn / m; /* n <= m */
     const double c0 = wrc__cbrt_given_inverse(g->c0_cubed, g->inverse_c0_cubed);
-    const double inverse_c0 = c0 * c0 * g->inverse_c0_cubed;
     /* the major axis lies along the direction of the smaller relative curvature */
     int major_along_x = g->A <= g->B;
     /* a > b, from m and n (c0 > 0), so that Kalker's lookup need not wait on the cube
      * root (it differs from the rounded a > b only where m c0 and n c0 round equal) */
     g->kalker_branch = major_along_x ? m > nn : nn > m;
+    const double minor = major_along_x ? nn : m;
     p->a = (major_along_x ? m : nn) * c0;
-    p->b = (major_along_x ? nn : m) * c0;
-    g->inverse = inverse_mnh * inverse_c0 * inverse_c0;
-    g->root_ab = root_mn * c0;
+    p->b = minor * c0;
+    wrc__ellipse_factors(G_num, h, q, minor, root_mn, c0 * c0 * g->inverse_c0_cubed, g);
 }
 
 /* Kalker's coefficients at the ellipse and the flexibilities folded into the slips;
@@ -182,7 +229,6 @@ static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g
                                       wrc_prepared *p, wrc_kalker_cache *cache,
                                       double inverse_sum)
 {
-    const double b = p->b;
     wrc_creep_coefficients kc;
     if (cache) {
         if (!cache->valid || cache->poisson != c->poisson)
@@ -192,14 +238,11 @@ static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g
     } else {
         wrc__kalker_lookup_g(g->kalker_branch, g->kalker_g, c->poisson, &kc);
     }
-    /* one division (wrc__ellipse) for 1/(a b) and G/a */
-    const double inv_ab = g->inverse * wrc__shear_divisor(c), inv_a = b * inv_ab;
-    const double G_over_a = (c->shear > 0.0 ? c->shear : c->young) * b * g->inverse;
-    p->traction_scale = c->friction * c->load * inv_ab * inverse_sum; /* f N/(a b S) */
+    p->traction_scale = (c->friction * c->load * inverse_sum) * g->traction_factor; /* f N/(a b S) */
     /* Flexibilities, eq. (16)-(18), folded into the slips: c / L. */
-    p->cx = c->xi * (3.0 / 8.0) * kc.c11 * G_over_a;                           /* xi / L1 */
-    p->cy = c->eta * (3.0 / 8.0) * kc.c22 * G_over_a;                          /* eta / L2 */
-    p->cs = c->phi * (4.0 / M_PI) * kc.c23 * G_over_a * g->root_ab * inv_a;    /* phi / L3 */
+    p->cx = (c->xi * (3.0 / 8.0) * kc.c11) * g->G_over_a;       /* xi / L1 */
+    p->cy = (c->eta * (3.0 / 8.0) * kc.c22) * g->G_over_a;      /* eta / L2 */
+    p->cs = (c->phi * (4.0 / M_PI) * kc.c23) * g->spin_factor;  /* phi / L3 */
     p->c11 = kc.c11;
     p->c22 = kc.c22;
     p->c23 = kc.c23;
@@ -214,6 +257,15 @@ static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g
 #define WRC_COMPUTED_HERE(v) ((void)0)
 #endif
 
+/* The preparation of one contact that passed the fast test, from its record *g. */
+static inline void wrc__prepare_checked(const wrc_config *cfg, const wrc_contact *c,
+                                        wrc_checked *g, wrc_prepared *p,
+                                        wrc_kalker_cache *cache)
+{
+    wrc__ellipse(cfg, c, g, p);
+    wrc__flexibilities(c, g, p, cache, 1.0 / cfg->pressure_sum);
+}
+
 /* The fast test of one contact and, where it passes, its preparation into *p (the bits of
  * wrc__contact_checked() then wrc__prepare_many()), the record kept in registers. Returns
  * the verdict; *p is not written where it fails. */
@@ -224,6 +276,7 @@ static inline int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contac
     if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
         if (!wrc__material_in_domain(c) || !wrc__semi_axes_in_domain(c))
             return 0;
+        g = (wrc_checked){0}; /* (Hertz's members unread: for gcc's flow analysis) */
     } else {
         /* every division and square root of the test and of Hertz's inputs first, the
          * comparisons after them (the values are those of wrc__contact_checked) */
@@ -236,8 +289,7 @@ static inline int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contac
         if (!wrc__material_in_domain(c) || !geometry_ok || !wrc__hertz_in_domain(&g))
             return 0;
     }
-    wrc__ellipse(cfg, c, &g, p);
-    wrc__flexibilities(c, &g, p, cache, 1.0 / cfg->pressure_sum);
+    wrc__prepare_checked(cfg, c, &g, p, cache);
     return 1;
 }
 
