@@ -74,6 +74,16 @@ int main(int argc, char **argv)
     for (int i = 0; i < count; i++)
         fprintf(f, "    {%.17g, %.17g, %.17g},\n", t[i][0], t[i][1], t[i][2]);
     fprintf(f, "};\n");
+    /* Kalker's row (kalker_lookup.h's wrc__kalker_locate_g at g = n/m) at the start of each
+     * interval: g = n/m is monotonic inside one (a ratio of linear functions), so this is
+     * the row of the whole interval where it does not cross one of Kalker's; the
+     * preparation checks the guess and locates afresh where it is wrong */
+    fprintf(f, "const unsigned char wrc__hertz_table_kalker_row[] = {\n");
+    for (int i = 0; i < count; i++) {
+        double u = t[i][1] / t[i][0] * 10.0 - 1.0;
+        fprintf(f, "    %d,\n", u >= 8.0 ? 8 : u >= 0.0 ? (int)u : 0);
+    }
+    fprintf(f, "};\n");
     free(t);
     return fclose(f) == 0 ? 0 : 1;
 }

@@ -54,6 +54,16 @@ static inline void wrc__hertz_table_at_valid(double s, double *m, double *n, dou
     wrc__hertz_table_lerp(i, w, m, n, r_approach);
 }
 
+/* The same, returning the table's row (for wrc__hertz_table_kalker_row). */
+static inline int wrc__hertz_table_at_valid_row(double s, double *m, double *n,
+                                                double *r_approach)
+{
+    double w;
+    const int i = wrc__hertz_table_row(s, &w);
+    wrc__hertz_table_lerp(i, w, m, n, r_approach);
+    return i;
+}
+
 /* m, n, r at cos(theta); see wrc__hertz_table_cos. */
 static inline void wrc__hertz_table_at(double cos_theta, double *m, double *n, double *r_approach)
 {

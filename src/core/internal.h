@@ -37,6 +37,8 @@ extern const double wrc__hertz_table[][3]; /* m, n, r at sin(theta/2) = start + 
 extern const int wrc__hertz_table_count;
 extern const double wrc__hertz_table_start, wrc__hertz_table_inverse_step;
 extern const double wrc__hertz_table_measured_error; /* max relative error, measured */
+/* Kalker's row at the start of each interval of the table (a guess for the preparation) */
+extern const unsigned char wrc__hertz_table_kalker_row[];
 /* cos(theta) at which the exact ellipse has minor/major = WRC_KALKER_MIN_RATIO. */
 extern const double wrc__cos_theta_kalker_limit;
 
@@ -203,6 +205,7 @@ typedef struct wrc_checked {
     double G_over_a;        /* G / a */
     double spin_factor;     /* G sqrt(a b) / a^2 */
     double traction_factor; /* 1 / (a b) */
+    int kalker_row;      /* a guess of Kalker's row (wrc__kalker_from_rows_guessed) */
     int kalker_branch;   /* Kalker's branch a > b (for Hertz's, from m and n) */
 } wrc_checked;
 

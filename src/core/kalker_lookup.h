@@ -45,4 +45,21 @@ static inline void wrc__kalker_from_rows(const double *rows, int branch, double 
     wrc__kalker_lerp(lo, lo + 3, w, out);
 }
 
+/* wrc__kalker_from_rows with a guess of g's row (WRC_KALKER_NO_ROW: none): where the
+ * guess is right (u = 10 g - 1 in [row, row + 1), so that locate_g's row is it and its
+ * weight u - row needs no clamp) the rows' loads need not wait on g, nor the weight on
+ * the conversion of u to an integer and back; elsewhere locate_g. The same bits. */
+#define WRC_KALKER_NO_ROW 100
+static inline void wrc__kalker_from_rows_guessed(const double *rows, int branch, double g,
+                                                 int row, wrc_creep_coefficients *out)
+{
+    const double u = g * 10.0 - 1.0;
+    if (u >= (double)row && u < (double)(row + 1)) {
+        const double *lo = rows + 3 * (10 * branch + row);
+        wrc__kalker_lerp(lo, lo + 3, u - (double)row, out);
+        return;
+    }
+    wrc__kalker_from_rows(rows, branch, g, out);
+}
+
 #endif

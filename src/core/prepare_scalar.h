@@ -13,6 +13,15 @@
 #include "internal.h"
 #include "kalker_lookup.h"
 
+/* The one contact's program is inlined whole (wrc__check_prepare_one), its record in
+ * registers: gcc's size heuristics otherwise leave a call in it, and the record in memory
+ * between the test and the preparation (+7 ns a contact). */
+#if defined(__GNUC__)
+#define WRC_ALWAYS_INLINE static inline __attribute__((always_inline))
+#else
+#define WRC_ALWAYS_INLINE static inline
+#endif
+
 /* ---- the fast test ----------------------------------------------------------------------
  * The same conditions as validate.c's detailed checks, as bare comparisons (NaN fails
  * each), so that a contact inside the domain costs a few dozen instructions; only a
@@ -177,7 +186,7 @@ static inline double wrc__shear_divisor(const wrc_contact *c)
  * n' = b, c0 = 1), with q = 1 / (m' n' h) (G = G_num / h) and r = 1 / c0: G / a = G_num n' q
  * r, G sqrt(a b) / a^2 = (G_num n' q) sqrt(m' n') (n' h q) r and 1 / (a b) = h q r^2, so
  * that the cube root's chain ends in a multiplication or two. */
-static inline void wrc__ellipse_factors(double G_num, double h, double q, double minor,
+WRC_ALWAYS_INLINE void wrc__ellipse_factors(double G_num, double h, double q, double minor,
                                         double root_mn, double r, wrc_checked *g)
 {
     const double hq = h * q, G_over_a_c0 = G_num * minor * q;
@@ -190,7 +199,7 @@ static inline void wrc__ellipse_factors(double G_num, double h, double q, double
  * flexibilities' factors. For Hertz's ellipse g, 1 / (m n h) and sqrt(m n) are taken
  * from the table's m and n (a/b = m/n: g = n/m), so that they do not wait on the cube
  * root; 1 / c0 = c0^2 (1 / c0^3), no division. */
-static inline void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g,
+WRC_ALWAYS_INLINE void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g,
                                 wrc_prepared *p)
 {
     const double h = wrc__shear_divisor(c);
@@ -201,14 +210,17 @@ static inline void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc
         p->b = b;
         g->kalker_g = wrc__kalker_g(a, b);
         g->kalker_branch = a > b;
+        g->kalker_row = WRC_KALKER_NO_ROW;
         wrc__ellipse_factors(G_num, h, 1.0 / (a * b * h), b, sqrt(a * b), 1.0, g);
         return;
     }
     double m, nn, r;
+    g->kalker_row = WRC_KALKER_NO_ROW;
     if (cfg->hertz_mode == WRC_HERTZ_EXACT)
         wrc__hertz_exact_cos(g->cos_theta, &m, &nn, &r, NULL);
     else
-        wrc__hertz_table_at_valid(g->abscissa, &m, &nn, &r);
+        g->kalker_row =
+            wrc__hertz_table_kalker_row[wrc__hertz_table_at_valid_row(g->abscissa, &m, &nn, &r)];
     const double q = 1.0 / (m * nn * h), root_mn = sqrt(m * nn);
     g->kalker_g = nn / m; /* n <= m */
     const double c0 = wrc__cbrt_given_inverse(g->c0_cubed, g->inverse_c0_cubed);
@@ -225,7 +237,7 @@ static inline void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc
 
 /* Kalker's coefficients at the ellipse and the flexibilities folded into the slips;
  * inverse_sum = 1 / cfg->pressure_sum. */
-static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g,
+WRC_ALWAYS_INLINE void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g,
                                       wrc_prepared *p, wrc_kalker_cache *cache,
                                       double inverse_sum)
 {
@@ -233,8 +245,8 @@ static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g
     if (cache) {
         if (!cache->valid || cache->poisson != c->poisson)
             wrc__kalker_cache_use(cache, c->poisson);
-        wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], g->kalker_branch,
-                              g->kalker_g, &kc);
+        wrc__kalker_from_rows_guessed(&cache->rows[cache->current][0][0][0], g->kalker_branch,
+                                      g->kalker_g, g->kalker_row, &kc);
     } else {
         wrc__kalker_lookup_g(g->kalker_branch, g->kalker_g, c->poisson, &kc);
     }
@@ -258,7 +270,7 @@ static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g
 #endif
 
 /* The preparation of one contact that passed the fast test, from its record *g. */
-static inline void wrc__prepare_checked(const wrc_config *cfg, const wrc_contact *c,
+WRC_ALWAYS_INLINE void wrc__prepare_checked(const wrc_config *cfg, const wrc_contact *c,
                                         wrc_checked *g, wrc_prepared *p,
                                         wrc_kalker_cache *cache)
 {
@@ -269,7 +281,7 @@ static inline void wrc__prepare_checked(const wrc_config *cfg, const wrc_contact
 /* The fast test of one contact and, where it passes, its preparation into *p (the bits of
  * wrc__contact_checked() then wrc__prepare_many()), the record kept in registers. Returns
  * the verdict; *p is not written where it fails. */
-static inline int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contact *c,
+WRC_ALWAYS_INLINE int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contact *c,
                                          wrc_prepared *p, wrc_kalker_cache *cache)
 {
     wrc_checked g;
