@@ -42,12 +42,9 @@ static inline double wrc__cbrt(double x)
     return wrc__cbrt_given_inverse(x, 1.0 / x);
 }
 
-/* The same with inv_x = 1/x within a few ulps (its error enters the result 1e-5 times
- * reduced), so that a loop of cube roots need not wait on a division. */
-static inline double wrc__cbrt_given_inverse(double x, double inv_x)
+/* The guess y of cbrt(x) rounded to 17 bits, x inside [WRC_CBRT_LO, WRC_CBRT_HI]. */
+static inline double wrc__cbrt_guess(double x)
 {
-    if (!(x >= WRC_CBRT_LO && x <= WRC_CBRT_HI))
-        return cbrt(x);
     static const double root_of_2_to[3] = {1.0, WRC_CBRT_2, WRC_CBRT_4};
 #if defined(__SSE2__)
     /* The same operations on the bits in the vector register that holds x (no round trip
@@ -77,17 +74,29 @@ static inline double wrc__cbrt_given_inverse(double x, double inv_x)
     const double u = 2.0 * m - 3.0, u2 = u * u;
     const double p = (WRC_CBRT_P0 + WRC_CBRT_P1 * u) +
                      u2 * ((WRC_CBRT_P2 + WRC_CBRT_P3 * u) + u2 * (WRC_CBRT_P4 + WRC_CBRT_P5 * u));
-    double y = p * root_of_2_to[r] * scale;
+    /* p (cbrt(2^r) 2^q): the same bits as (p cbrt(2^r)) 2^q (2^q scales exactly), one
+     * multiplication fewer after the polynomial */
+    double y = p * (root_of_2_to[r] * scale);
 #if defined(__SSE2__)
     __m128i y_bits = _mm_castpd_si128(_mm_set_sd(y));
     y_bits = _mm_and_si128(_mm_add_epi64(y_bits, _mm_set1_epi64x(1ll << 35)),
                            _mm_set1_epi64x(~((1ll << 36) - 1))); /* 17 significant bits, rounded */
-    y = _mm_cvtsd_f64(_mm_castsi128_pd(y_bits));
+    return _mm_cvtsd_f64(_mm_castsi128_pd(y_bits));
 #else
     memcpy(&bits, &y, sizeof bits);
     bits = (bits + (1ull << 35)) & ~((1ull << 36) - 1); /* 17 significant bits, rounded */
     memcpy(&y, &bits, sizeof y);
+    return y;
 #endif
+}
+
+/* The same with inv_x = 1/x within a few ulps (its error enters the result 1e-5 times
+ * reduced), so that a loop of cube roots need not wait on a division. */
+static inline double wrc__cbrt_given_inverse(double x, double inv_x)
+{
+    if (!(x >= WRC_CBRT_LO && x <= WRC_CBRT_HI))
+        return cbrt(x);
+    const double y = wrc__cbrt_guess(x);
     const double s = (x - y * y * y) * inv_x;
     return y + y * s * (WRC_CBRT_S1 + s * (WRC_CBRT_S2 + s * WRC_CBRT_S3));
 }

@@ -53,10 +53,12 @@ static inline void wrc__kalker_from_rows(const double *rows, int branch, double 
 static inline void wrc__kalker_from_rows_guessed(const double *rows, int branch, double g,
                                                  int row, wrc_creep_coefficients *out)
 {
-    const double u = g * 10.0 - 1.0;
-    if (u >= (double)row && u < (double)(row + 1)) {
+    /* u - row = fl(10 g) - (row + 1), one subtraction: fl(10 g) >= 1 minus 1 is exact, and
+     * so is the difference of the two where it lies in [0, 1) (Sterbenz) */
+    const double w = g * 10.0 - (double)(row + 1);
+    if (w >= 0.0 && w < 1.0) {
         const double *lo = rows + 3 * (10 * branch + row);
-        wrc__kalker_lerp(lo, lo + 3, u - (double)row, out);
+        wrc__kalker_lerp(lo, lo + 3, w, out);
         return;
     }
     wrc__kalker_from_rows(rows, branch, g, out);

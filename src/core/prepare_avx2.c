@@ -496,6 +496,9 @@ LANES void store_prepared(const v4 f[9], int lanes_out, wrc_prepared *p)
 
 /* A group the lanes do not take (mixed or unknown geometry kinds, or fewer than 4
  * contacts): the scalar path, contact by contact. Returns the lanes the fast test refuses. */
+#if defined(__GNUC__)
+__attribute__((noinline)) /* out of the blocks' loops, which it would otherwise swell */
+#endif
 static int scalar_group(const wrc_config *cfg, const wrc_contact *c, int count, int prepared,
                         wrc_prepared *p, wrc_kalker_cache *cache)
 {
