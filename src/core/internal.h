@@ -199,12 +199,8 @@ typedef struct wrc_checked {
     double two_young;            /* 2 E (scale_den = 2 E (A + B)) */
     double c0_cubed, inverse_c0_cubed; /* (num / 2E) (1/(A+B)) and (2E / num) (A+B) */
     double abscissa;                   /* the Hertz table's, sqrt(min(A, B) / (A + B)) */
-    /* the preparation's values between its passes (prepare.c), for every kind: Kalker's
-     * g, and the flexibilities' factors that come from the ellipse and the material */
-    double kalker_g;
-    double G_over_a;        /* G / a */
-    double spin_factor;     /* G sqrt(a b) / a^2 */
-    double traction_factor; /* 1 / (a b) */
+    /* the preparation's values between its passes (prepare.c), for every kind */
+    double kalker_g, inverse, root_ab; /* Kalker's g, 1 / (a b h) (G = E / h), sqrt(a b) */
     int kalker_row;      /* a guess of Kalker's row (wrc__kalker_from_rows_guessed) */
     int kalker_branch;   /* Kalker's branch a > b (for Hertz's, from m and n) */
 } wrc_checked;

@@ -293,9 +293,8 @@ static void exact_mn(v4 cos_theta, int want, v4 *m, v4 *n)
  * second, Hertz's coefficients and c0; after the third, the ellipse and what the
  * flexibilities divide by (prepare.c's ellipses()). */
 typedef struct ellipse_lanes {
-    v4 a, b, kalker_g;
-    v4 G_over_a, spin_factor, traction_factor; /* as wrc_checked's */
-    v4 branch;                                 /* Kalker's branch: prepare.c's kalker_branch */
+    v4 a, b, kalker_g, inverse, root_ab; /* root_ab: sqrt(a b) */
+    v4 branch;                           /* Kalker's branch: prepare.c's kalker_branch */
 } ellipse_lanes;
 /* The members the last pass reads, as prepare.c's flexibilities() forms them first. */
 typedef struct material_lanes {
@@ -339,29 +338,20 @@ LANES void hertz_coefficients(const wrc_config *cfg, group_state *s)
         table_mn(s->table_at, s->table_w, &s->m, &s->n);
 }
 
-/* prepare_scalar.h's wrc__ellipse_factors. */
-LANES void ellipse_factors(const group_state *s, v4 q, v4 minor, v4 root_mn, v4 r,
-                           ellipse_lanes *e)
-{
-    const v4 hq = mul(s->h, q), G_over_a_c0 = mul(mul(s->mat.modulus, minor), q);
-    e->G_over_a = mul(G_over_a_c0, r);
-    e->spin_factor = mul(mul(mul(G_over_a_c0, root_mn), mul(minor, hq)), r);
-    e->traction_factor = mul(hq, mul(r, r));
-}
-
 /* Hertz's ellipse and what the flexibilities divide by, from m, n and c0. */
 LANES void hertz_ellipses(group_state *s)
 {
     const v4 m = s->m, n = s->n, c0 = s->c0;
     const v4 mn = mul(m, n);
-    const v4 q = dvd(set1(1.0), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
+    const v4 inverse_mnh = dvd(set1(1.0), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
     s->e.kalker_g = dvd(n, m);
     s->e.branch = pick(s->major_along_x, _mm256_cmp_pd(m, n, _CMP_GT_OQ),
                        _mm256_cmp_pd(n, m, _CMP_GT_OQ));
-    const v4 minor = pick(s->major_along_x, n, m);
+    const v4 inverse_c0 = mul(mul(c0, c0), s->inverse_c0_cubed);
     s->e.a = mul(pick(s->major_along_x, m, n), c0);
-    s->e.b = mul(minor, c0);
-    ellipse_factors(s, q, minor, root_mn, mul(mul(c0, c0), s->inverse_c0_cubed), &s->e);
+    s->e.b = mul(pick(s->major_along_x, n, m), c0);
+    s->e.inverse = mul(mul(inverse_mnh, inverse_c0), inverse_c0);
+    s->e.root_ab = mul(root_mn, c0);
 }
 
 LANES void semi_axes_ellipses(const lanes *l, group_state *s)
@@ -372,7 +362,8 @@ LANES void semi_axes_ellipses(const lanes *l, group_state *s)
     s->e.kalker_g = dvd(pick(a_le_b, a, b), pick(a_le_b, b, a)); /* wrc__kalker_g */
     s->e.branch = _mm256_cmp_pd(a, b, _CMP_GT_OQ);
     const v4 ab = mul(a, b);
-    ellipse_factors(s, dvd(set1(1.0), mul(ab, s->h)), b, _mm256_sqrt_pd(ab), set1(1.0), &s->e);
+    s->e.inverse = dvd(set1(1.0), mul(ab, s->h));
+    s->e.root_ab = _mm256_sqrt_pd(ab);
 }
 
 /* The material members of the group's contacts. */
@@ -455,12 +446,14 @@ LANES void flexibilities(const group_state *s, const v4 c[3], double inverse_sum
 {
     const ellipse_lanes *e = &s->e;
     const material_lanes *l = &s->mat;
+    const v4 inv_ab = mul(e->inverse, s->h), inv_a = mul(e->b, inv_ab);
+    const v4 G_over_a = mul(mul(l->modulus, e->b), e->inverse);
     out[0] = e->a;
     out[1] = e->b;
-    out[2] = mul(mul(l->friction_load, set1(inverse_sum)), e->traction_factor);
-    out[3] = mul(mul(mul(l->xi, set1(3.0 / 8.0)), c[0]), e->G_over_a);
-    out[4] = mul(mul(mul(l->eta, set1(3.0 / 8.0)), c[1]), e->G_over_a);
-    out[5] = mul(mul(mul(l->phi, set1(4.0 / M_PI)), c[2]), e->spin_factor);
+    out[2] = mul(mul(l->friction_load, inv_ab), set1(inverse_sum));
+    out[3] = mul(mul(mul(l->xi, set1(3.0 / 8.0)), c[0]), G_over_a);
+    out[4] = mul(mul(mul(l->eta, set1(3.0 / 8.0)), c[1]), G_over_a);
+    out[5] = mul(mul(mul(mul(mul(l->phi, set1(4.0 / M_PI)), c[2]), G_over_a), e->root_ab), inv_a);
     out[6] = c[0];
     out[7] = c[1];
     out[8] = c[2];

@@ -182,28 +182,14 @@ static inline double wrc__shear_divisor(const wrc_contact *c)
     return c->shear > 0.0 ? 1.0 : 2.0 * (1.0 + c->poisson);
 }
 
-/* The flexibilities' factors of an ellipse a = m' c0 by b = n' c0 (given semi-axes: m' = a,
- * n' = b, c0 = 1), with q = 1 / (m' n' h) (G = G_num / h) and r = 1 / c0: G / a = G_num n' q
- * r, G sqrt(a b) / a^2 = (G_num n' q) sqrt(m' n') (n' h q) r and 1 / (a b) = h q r^2, so
- * that the cube root's chain ends in a multiplication or two. */
-WRC_ALWAYS_INLINE void wrc__ellipse_factors(double G_num, double h, double q, double minor,
-                                        double root_mn, double r, wrc_checked *g)
-{
-    const double hq = h * q, G_over_a_c0 = G_num * minor * q;
-    g->G_over_a = G_over_a_c0 * r;
-    g->spin_factor = G_over_a_c0 * root_mn * (minor * hq) * r;
-    g->traction_factor = hq * (r * r);
-}
-
-/* The ellipse of a contact (as given, or Hertz's), Kalker's g and branch, and the
- * flexibilities' factors. For Hertz's ellipse g, 1 / (m n h) and sqrt(m n) are taken
- * from the table's m and n (a/b = m/n: g = n/m), so that they do not wait on the cube
- * root; 1 / c0 = c0^2 (1 / c0^3), no division. */
+/* The ellipse of a contact (as given, or Hertz's) and what the flexibilities divide by:
+ * Kalker's g, 1 / (a b h) and sqrt(a b). For Hertz's ellipse they are taken from m and n,
+ * which the table gives before the cube root is done (a/b = m/n: g = n/m), so that the
+ * contact's divisions do not wait on its cube root. */
 WRC_ALWAYS_INLINE void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g,
-                                wrc_prepared *p)
+                                    wrc_prepared *p)
 {
     const double h = wrc__shear_divisor(c);
-    const double G_num = c->shear > 0.0 ? c->shear : c->young; /* G = G_num / h */
     if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
         const double a = c->geometry.semi_axis_a, b = c->geometry.semi_axis_b;
         p->a = a;
@@ -211,7 +197,8 @@ WRC_ALWAYS_INLINE void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c,
         g->kalker_g = wrc__kalker_g(a, b);
         g->kalker_branch = a > b;
         g->kalker_row = WRC_KALKER_NO_ROW;
-        wrc__ellipse_factors(G_num, h, 1.0 / (a * b * h), b, sqrt(a * b), 1.0, g);
+        g->inverse = 1.0 / (a * b * h);
+        g->root_ab = sqrt(a * b);
         return;
     }
     double m, nn, r;
@@ -221,18 +208,19 @@ WRC_ALWAYS_INLINE void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c,
     else
         g->kalker_row =
             wrc__hertz_table_kalker_row[wrc__hertz_table_at_valid_row(g->abscissa, &m, &nn, &r)];
-    const double q = 1.0 / (m * nn * h), root_mn = sqrt(m * nn);
+    const double inverse_mnh = 1.0 / (m * nn * h), root_mn = sqrt(m * nn);
     g->kalker_g = nn / m; /* n <= m */
     const double c0 = wrc__cbrt_given_inverse(g->c0_cubed, g->inverse_c0_cubed);
+    const double inverse_c0 = c0 * c0 * g->inverse_c0_cubed;
     /* the major axis lies along the direction of the smaller relative curvature */
     int major_along_x = g->A <= g->B;
     /* a > b, from m and n (c0 > 0), so that Kalker's lookup need not wait on the cube
      * root (it differs from the rounded a > b only where m c0 and n c0 round equal) */
     g->kalker_branch = major_along_x ? m > nn : nn > m;
-    const double minor = major_along_x ? nn : m;
     p->a = (major_along_x ? m : nn) * c0;
-    p->b = minor * c0;
-    wrc__ellipse_factors(G_num, h, q, minor, root_mn, c0 * c0 * g->inverse_c0_cubed, g);
+    p->b = (major_along_x ? nn : m) * c0;
+    g->inverse = inverse_mnh * inverse_c0 * inverse_c0;
+    g->root_ab = root_mn * c0;
 }
 
 /* Kalker's coefficients at the ellipse and the flexibilities folded into the slips;
@@ -250,11 +238,15 @@ WRC_ALWAYS_INLINE void wrc__flexibilities(const wrc_contact *c, const wrc_checke
     } else {
         wrc__kalker_lookup_g(g->kalker_branch, g->kalker_g, c->poisson, &kc);
     }
-    p->traction_scale = (c->friction * c->load * inverse_sum) * g->traction_factor; /* f N/(a b S) */
+    /* one division (wrc__ellipse) for 1/(a b) and G/a */
+    const double b = p->b;
+    const double inv_ab = g->inverse * wrc__shear_divisor(c), inv_a = b * inv_ab;
+    const double G_over_a = (c->shear > 0.0 ? c->shear : c->young) * b * g->inverse;
+    p->traction_scale = c->friction * c->load * inv_ab * inverse_sum; /* f N/(a b S) */
     /* Flexibilities, eq. (16)-(18), folded into the slips: c / L. */
-    p->cx = (c->xi * (3.0 / 8.0) * kc.c11) * g->G_over_a;       /* xi / L1 */
-    p->cy = (c->eta * (3.0 / 8.0) * kc.c22) * g->G_over_a;      /* eta / L2 */
-    p->cs = (c->phi * (4.0 / M_PI) * kc.c23) * g->spin_factor;  /* phi / L3 */
+    p->cx = c->xi * (3.0 / 8.0) * kc.c11 * G_over_a;                           /* xi / L1 */
+    p->cy = c->eta * (3.0 / 8.0) * kc.c22 * G_over_a;                          /* eta / L2 */
+    p->cs = c->phi * (4.0 / M_PI) * kc.c23 * G_over_a * g->root_ab * inv_a;    /* phi / L3 */
     p->c11 = kc.c11;
     p->c22 = kc.c22;
     p->c23 = kc.c23;
