@@ -5,7 +5,9 @@
 #include <string.h>
 
 #include "test_util.h"
+#include "hertz_table.h"
 #include "internal.h"
+#include "kalker_lookup.h"
 
 static void table_rows_reproduced(void **state)
 {
@@ -198,6 +200,49 @@ static void preparation_follows_the_formulas_and_keeps_its_bits(void **state)
     }
 }
 
+/* The preparation's guess of Kalker's row from the Hertz table's interval
+ * (wrc__hertz_table_kalker_row, wrc__kalker_from_rows_guessed) against the lookup that
+ * locates g itself (wrc__kalker_from_rows): the same bits at every g the table gives (10
+ * weights in each of its intervals, both branches, two nu), the independent truth being
+ * the lookup's own location. And the guess is used, not only its fallback: g = n/m rises
+ * monotonically over the table (to 1 at 90 deg), so in [0.1, 1] it crosses the 8
+ * boundaries between Kalker's 9 rows and reaches g = 1 (u = 9, past the last row's
+ * [8, 9)): at most 9 intervals may hold a g >= 0.1 whose row is not their first point's. */
+static void kalker_row_guessed_from_the_hertz_table(void **state)
+{
+    (void)state;
+    wrc_kalker_cache cache;
+    cache.valid = 0;
+    int intervals_missed = 0;
+    for (int nu_at = 0; nu_at < 2; nu_at++) {
+        wrc__kalker_cache_use(&cache, nu_at ? 0.3 : 0.28);
+        const double *rows = &cache.rows[cache.current][0][0][0];
+        for (int i = 0; i + 1 < wrc__hertz_table_count; i++) {
+            int missed = 0;
+            for (int k = 0; k <= 9; k++) {
+                const double w = k < 9 ? k / 9.0 : nextafter(1.0, 0.0);
+                double m, n, r;
+                wrc__hertz_table_lerp(i, w, &m, &n, &r);
+                const double g = n / m, u = g * 10.0 - 1.0;
+                const int row = wrc__hertz_table_kalker_row[i];
+                /* (below g = 0.1, outside Kalker's table, no contact the fast test
+                 * accepts: the table's first intervals, 5 to 18.8 deg) */
+                missed |= g >= 0.1 && !(u >= row && u < row + 1);
+                for (int branch = 0; branch < 2; branch++) {
+                    wrc_creep_coefficients guessed, located;
+                    wrc__kalker_from_rows_guessed(rows, branch, g, row, &guessed);
+                    wrc__kalker_from_rows(rows, branch, g, &located);
+                    assert_memory_equal(&guessed, &located, sizeof guessed);
+                }
+            }
+            intervals_missed += missed && nu_at == 0;
+        }
+    }
+    print_message("%d of %d intervals hold a g >= 0.1 outside their guessed row\n",
+                  intervals_missed, wrc__hertz_table_count - 1);
+    assert_true(intervals_missed <= 9);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -208,6 +253,7 @@ int main(void)
         cmocka_unit_test(outside_the_table_is_refused),
         cmocka_unit_test(cache_gives_the_lookups_bits_for_any_order_of_nu),
         cmocka_unit_test(preparation_follows_the_formulas_and_keeps_its_bits),
+        cmocka_unit_test(kalker_row_guessed_from_the_hertz_table),
     };
     return cmocka_run_group_tests_name("kalker", tests, NULL, NULL);
 }

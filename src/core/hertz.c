@@ -6,7 +6,6 @@
 #include "internal.h"
 #include "geometry.h"
 #include "hertz_table.h"
-#include "prepare_scalar.h"
 
 void wrc__hertz_table_cos(double cos_theta, double *m, double *n, double *r_approach)
 {
@@ -19,10 +18,8 @@ static double table_cos_limit(void)
     return 1.0 - 2.0 * wrc__hertz_table_start * wrc__hertz_table_start;
 }
 
-/* m, n, r at cos theta, the table's read at `abscissa` (sin(theta / 2), however the caller
- * formed it). */
-static wrc_status coefficients(double cos_theta, double abscissa, wrc_hertz_mode mode,
-                               double *m, double *n, double *r, wrc_error *err)
+wrc_status wrc__hertz_coefficients_cos(double cos_theta, wrc_hertz_mode mode, double *m,
+                                       double *n, double *r, wrc_error *err)
 {
     if (mode == WRC_HERTZ_TABLE) {
         if (cos_theta > table_cos_limit() * (1.0 + 1e-15))
@@ -30,7 +27,7 @@ static wrc_status coefficients(double cos_theta, double abscissa, wrc_hertz_mode
                              "theta = %.6g deg lies below the Hertz table's range "
                              "[%.6g, 90] deg; use the exact mode for such elongated ellipses",
                              acos(cos_theta) * 180.0 / M_PI, WRC_HERTZ_TABLE_THETA_MIN_DEG);
-        wrc__hertz_table_at_abscissa(abscissa, m, n, r);
+        wrc__hertz_table_cos(cos_theta, m, n, r);
         return WRC_OK;
     }
     if (mode == WRC_HERTZ_EXACT) {
@@ -44,12 +41,6 @@ static wrc_status coefficients(double cos_theta, double abscissa, wrc_hertz_mode
     }
     return wrc__fail(err, WRC_INVALID_ARGUMENT, "mode", (double)mode,
                      "Hertz mode %d is neither WRC_HERTZ_TABLE nor WRC_HERTZ_EXACT", (int)mode);
-}
-
-wrc_status wrc__hertz_coefficients_cos(double cos_theta, wrc_hertz_mode mode, double *m,
-                                       double *n, double *r, wrc_error *err)
-{
-    return coefficients(cos_theta, wrc__hertz_table_abscissa(cos_theta), mode, m, n, r, err);
 }
 
 wrc_status wrc_hertz_coefficients(double theta, wrc_hertz_mode mode, double *m, double *n,
@@ -89,12 +80,8 @@ wrc_status wrc_hertz(const wrc_hertz_input *in, wrc_hertz_mode mode, wrc_hertz_r
     s = wrc__curvatures(&in->geometry, &A, &B, err);
     if (s != WRC_OK)
         return s;
-    /* cos theta, the table's abscissa and c0^3 as the solver's preparation forms them
-     * (prepare_scalar.h), so that both give the same ellipse */
-    const double inverse_sum = 1.0 / (A + B);
-    const double cos_theta = wrc__cos_theta(A, B, inverse_sum);
-    double m, n, r;
-    s = coefficients(cos_theta, wrc__table_abscissa_of(A, B, inverse_sum), mode, &m, &n, &r, err);
+    double cos_theta = fabs(B - A) / (A + B), m, n, r;
+    s = wrc__hertz_coefficients_cos(cos_theta, mode, &m, &n, &r, err);
     if (s != WRC_OK)
         return s;
     wrc_hertz_result h;
@@ -103,9 +90,8 @@ wrc_status wrc_hertz(const wrc_hertz_input *in, wrc_hertz_mode mode, wrc_hertz_r
     h.m = m;
     h.n = n;
     h.theta = acos(cos_theta);
-    const double num = 3.0 * in->load * (1.0 - in->poisson * in->poisson);
-    const double two_young = 2.0 * in->young;
-    h.c0 = wrc__cbrt_given_inverse((num / two_young) * inverse_sum, (two_young / num) * (A + B));
+    h.c0 = wrc__cbrt(3.0 * in->load * (1.0 - in->poisson * in->poisson) /
+                (2.0 * in->young * (A + B)));
     /* The major axis lies along the direction of the smaller relative curvature. */
     h.a = (A <= B ? m : n) * h.c0;
     h.b = (A <= B ? n : m) * h.c0;

@@ -193,12 +193,10 @@ typedef struct wrc_row_sum {
  * are not set for given semi-axes); then the preparation's own values. */
 typedef struct wrc_checked {
     double A, B;                /* the relative curvatures, eq. (5)-(7) */
-    double inverse_sum;         /* 1 / (A + B): one division for cos theta, c0^3, abscissa */
-    double cos_theta;           /* |B - A| (1 / (A + B)) */
+    double cos_theta;           /* |B - A| / (A + B) */
     double scale_num, scale_den; /* Hertz's scale c0^3 = scale_num / scale_den */
-    double two_young;            /* 2 E (scale_den = 2 E (A + B)) */
-    double c0_cubed, inverse_c0_cubed; /* (num / 2E) (1/(A+B)) and (2E / num) (A+B) */
-    double abscissa;                   /* the Hertz table's, sqrt(min(A, B) / (A + B)) */
+    double c0_cubed, inverse_c0_cubed; /* scale_num / scale_den and its inverse */
+    double abscissa;                   /* the Hertz table's, sin(theta / 2) */
     /* the preparation's values between its passes (prepare.c), for every kind */
     double kalker_g, inverse, root_ab; /* Kalker's g, 1 / (a b h) (G = E / h), sqrt(a b) */
     int kalker_row;      /* a guess of Kalker's row (wrc__kalker_from_rows_guessed) */

@@ -113,7 +113,6 @@ LANES void load_members(const wrc_contact *const cp[4], size_t at, v4 out[4])
 typedef struct lanes {
     v4 load, young, poisson, shear, friction, xi, eta, phi;
     v4 A, B, cos_theta, num, den; /* curvatures or radii: as contact_verdict's */
-    v4 sum, inverse_sum, two_young; /* A + B, its inverse, 2 E */
     v4 semi_a, semi_b;            /* given semi-axes */
 } lanes;
 
@@ -173,12 +172,10 @@ LANES v4 hertz_verdict(const wrc_contact *const cp[4], int kind, lanes *l)
     }
     ok = both(ok, both(in(l->A, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX),
                        in(l->B, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX)));
-    l->sum = add(l->A, l->B);
-    l->inverse_sum = dvd(set1(1.0), l->sum);
-    l->cos_theta = mul(vabs(sub(l->B, l->A)), l->inverse_sum); /* wrc__cos_theta */
+    const v4 sum = add(l->A, l->B);
+    l->cos_theta = dvd(vabs(sub(l->B, l->A)), sum);
     l->num = mul(mul(set1(3.0), l->load), sub(set1(1.0), mul(l->poisson, l->poisson)));
-    l->two_young = mul(set1(2.0), l->young);
-    l->den = mul(l->two_young, l->sum);
+    l->den = mul(mul(set1(2.0), l->young), sum);
     ok = both(ok, le(l->cos_theta, wrc__cos_theta_kalker_limit));
     ok = both(ok, _mm256_cmp_pd(l->num, mul(set1(WRC_HERTZ_SCALE_HI3), l->den), _CMP_LE_OQ));
     return both(ok, _mm256_cmp_pd(l->num, mul(set1(WRC_HERTZ_SCALE_LO3), l->den), _CMP_GE_OQ));
@@ -534,12 +531,11 @@ LANES int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
         if (semi) {
             semi_axes_ellipses(l, s);
         } else {
-            /* prepare_scalar.h's wrc__hertz_inputs */
-            s->c0_cubed = mul(dvd(l->num, l->two_young), l->inverse_sum);
-            s->inverse_c0_cubed = mul(dvd(l->two_young, l->num), l->sum);
+            s->c0_cubed = dvd(l->num, l->den);
+            s->inverse_c0_cubed = dvd(l->den, l->num);
             s->at = cfg->hertz_mode == WRC_HERTZ_EXACT
                         ? l->cos_theta
-                        : _mm256_sqrt_pd(mul(_mm256_min_pd(l->A, l->B), l->inverse_sum));
+                        : _mm256_sqrt_pd(mul(set1(0.5), sub(set1(1.0), l->cos_theta)));
             /* the major axis lies along the direction of the smaller relative curvature */
             s->major_along_x = _mm256_cmp_pd(l->A, l->B, _CMP_LE_OQ);
         }

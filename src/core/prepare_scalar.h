@@ -104,43 +104,15 @@ static inline int wrc__semi_axes_in_domain(const wrc_contact *c)
            wrc__in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX);
 }
 
-/* cos theta = |B - A| / (A + B) as |B - A| (1 / (A + B)), 1 / (A + B) shared with c0^3
- * and the table's abscissa: within 1.5 ulp of the quotient (two roundings of at most half
- * an ulp each, 1/(A+B)'s entering once), against half an ulp for the division. The fast
- * test, validate.c's detailed check and wrc_hertz() all take it from here, so that their
- * verdicts and values agree bit for bit. */
-static inline double wrc__cos_theta(double A, double B, double inverse_sum)
-{
-    return fabs(B - A) * inverse_sum;
-}
-
-/* The Hertz table's abscissa sin(theta / 2) = sqrt((1 - cos theta) / 2) =
- * sqrt(min(A, B) / (A + B)) (1 - |B - A|/(A + B) = 2 min(A, B)/(A + B)): no 1 - cos chain,
- * and no cancellation for small theta. Its error: min(A, B) exact, the product's and the
- * square root's roundings and 1/(A+B)'s half ulp halved by the root: within 1.25 ulp. */
-static inline double wrc__table_abscissa_of(double A, double B, double inverse_sum)
-{
-    return sqrt((A < B ? A : B) * inverse_sum);
-}
-
 /* For curvatures or radii: A, B, cos theta and c0^3's numerator and denominator into *g
- * (whatever the verdict), and whether the geometry's part of the test passes
- * (wrc__hertz_values); wrc__hertz_sums: the same from A and B. */
-static inline void wrc__hertz_sums(const wrc_contact *c, wrc_checked *g)
-{
-    const double sum = g->A + g->B;
-    g->inverse_sum = 1.0 / sum; /* the one division on A + B (cos theta, c0^3, abscissa) */
-    g->cos_theta = wrc__cos_theta(g->A, g->B, g->inverse_sum);
-    /* check_hertz_scale's c0^3 = num / den */
-    g->scale_num = 3.0 * c->load * (1.0 - c->poisson * c->poisson);
-    g->two_young = 2.0 * c->young;
-    g->scale_den = g->two_young * sum;
-}
-
+ * (whatever the verdict), and whether the geometry's part of the test passes. */
 static inline int wrc__hertz_values(const wrc_contact *c, wrc_checked *g)
 {
     const int ok = wrc__curvatures_in_domain(&c->geometry, &g->A, &g->B);
-    wrc__hertz_sums(c, g);
+    g->cos_theta = fabs(g->B - g->A) / (g->A + g->B);
+    /* check_hertz_scale's c0^3 = num / den */
+    g->scale_num = 3.0 * c->load * (1.0 - c->poisson * c->poisson);
+    g->scale_den = 2.0 * c->young * (g->A + g->B);
     return ok;
 }
 
@@ -166,13 +138,9 @@ static inline void wrc__hertz_inputs(const wrc_contact *c, wrc_checked *g)
 {
     if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES)
         return;
-    /* c0^3 = (num / 2E) (1 / (A + B)) and its inverse (2E / num) (A + B): their divisions
-     * on the material alone, which the processor starts as soon as it has the contact;
-     * each within 1.5 ulp of num / den and den / num (two roundings; 1/(A+B)'s error in
-     * the first) */
-    g->c0_cubed = (g->scale_num / g->two_young) * g->inverse_sum;
-    g->inverse_c0_cubed = (g->two_young / g->scale_num) * (g->A + g->B);
-    g->abscissa = wrc__table_abscissa_of(g->A, g->B, g->inverse_sum);
+    g->c0_cubed = g->scale_num / g->scale_den;
+    g->inverse_c0_cubed = g->scale_den / g->scale_num;
+    g->abscissa = wrc__hertz_table_abscissa(g->cos_theta);
 }
 
 /* ---- the preparation ----------------------------------------------------------------- */
@@ -226,8 +194,8 @@ WRC_ALWAYS_INLINE void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c,
 /* Kalker's coefficients at the ellipse and the flexibilities folded into the slips;
  * inverse_sum = 1 / cfg->pressure_sum. */
 WRC_ALWAYS_INLINE void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g,
-                                      wrc_prepared *p, wrc_kalker_cache *cache,
-                                      double inverse_sum)
+                                          wrc_prepared *p, wrc_kalker_cache *cache,
+                                          double inverse_sum)
 {
     wrc_creep_coefficients kc;
     if (cache) {
@@ -263,8 +231,8 @@ WRC_ALWAYS_INLINE void wrc__flexibilities(const wrc_contact *c, const wrc_checke
 
 /* The preparation of one contact that passed the fast test, from its record *g. */
 WRC_ALWAYS_INLINE void wrc__prepare_checked(const wrc_config *cfg, const wrc_contact *c,
-                                        wrc_checked *g, wrc_prepared *p,
-                                        wrc_kalker_cache *cache)
+                                            wrc_checked *g, wrc_prepared *p,
+                                            wrc_kalker_cache *cache)
 {
     wrc__ellipse(cfg, c, g, p);
     wrc__flexibilities(c, g, p, cache, 1.0 / cfg->pressure_sum);
@@ -274,13 +242,12 @@ WRC_ALWAYS_INLINE void wrc__prepare_checked(const wrc_config *cfg, const wrc_con
  * wrc__contact_checked() then wrc__prepare_many()), the record kept in registers. Returns
  * the verdict; *p is not written where it fails. */
 WRC_ALWAYS_INLINE int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contact *c,
-                                         wrc_prepared *p, wrc_kalker_cache *cache)
+                                             wrc_prepared *p, wrc_kalker_cache *cache)
 {
     wrc_checked g;
     if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
         if (!wrc__material_in_domain(c) || !wrc__semi_axes_in_domain(c))
             return 0;
-        g = (wrc_checked){0}; /* (Hertz's members unread: for gcc's flow analysis) */
     } else {
         /* every division and square root of the test and of Hertz's inputs first, the
          * comparisons after them (the values are those of wrc__contact_checked) */

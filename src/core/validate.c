@@ -351,7 +351,7 @@ wrc_status wrc__validate_contact_detailed(const wrc_config *cfg, const wrc_conta
     if ((s = curvatures(&c->geometry, w, &A, &B, err)))
         return s;
     /* Kalker's table ends at a/b = 10 (theta = 18.8 deg): stricter than both Hertz modes. */
-    double cos_theta = wrc__cos_theta(A, B, 1.0 / (A + B)); /* the fast test's bits */
+    double cos_theta = fabs(B - A) / (A + B);
     if (cos_theta > wrc__cos_theta_kalker_limit) {
         double m, n, r;
         wrc__hertz_exact_cos(cos_theta, &m, &n, &r, NULL);
