@@ -30,6 +30,14 @@ static inline double wrc__cbrt_given_inverse(double x, double inv_x);
 #define WRC_CBRT_P3 0.0026107903428057204
 #define WRC_CBRT_P4 (-0.000641948171379821)
 #define WRC_CBRT_P5 0.00015852979140706935
+/* The polynomial in v = m - 1.5 = u / 2, its coefficients scaled by powers of 2 (exactly)
+ * so that it gives the bits of the one in u, without the multiplication by 2 on the chain:
+ * p = (P0 + 2 P1 v) + v^2 ((4 P2 + 8 P3 v) + v^2 (16 P4 + 32 P5 v)), u^2 = 4 fl(v^2). */
+#define WRC_CBRT_V1 (2.0 * WRC_CBRT_P1)
+#define WRC_CBRT_V2 (4.0 * WRC_CBRT_P2)
+#define WRC_CBRT_V3 (8.0 * WRC_CBRT_P3)
+#define WRC_CBRT_V4 (16.0 * WRC_CBRT_P4)
+#define WRC_CBRT_V5 (32.0 * WRC_CBRT_P5)
 #define WRC_CBRT_2 1.2599210498948731648
 #define WRC_CBRT_4 1.5874010519681994748
 #define WRC_CBRT_S1 (1.0 / 3.0)
@@ -70,10 +78,11 @@ static inline double wrc__cbrt_guess(double x)
     memcpy(&m, &m_bits, sizeof m);
     memcpy(&scale, &scale_bits, sizeof scale);
 #endif
-    /* cbrt(m) on [1, 2): the Chebyshev interpolant at 6 nodes, in u = 2 m - 3 (exact) */
-    const double u = 2.0 * m - 3.0, u2 = u * u;
-    const double p = (WRC_CBRT_P0 + WRC_CBRT_P1 * u) +
-                     u2 * ((WRC_CBRT_P2 + WRC_CBRT_P3 * u) + u2 * (WRC_CBRT_P4 + WRC_CBRT_P5 * u));
+    /* cbrt(m) on [1, 2): the Chebyshev interpolant at 6 nodes, in u = 2 m - 3, evaluated
+     * in v = m - 1.5 (exact) with the same bits (WRC_CBRT_V1..5) */
+    const double v = m - 1.5, v2 = v * v;
+    const double p = (WRC_CBRT_P0 + WRC_CBRT_V1 * v) +
+                     v2 * ((WRC_CBRT_V2 + WRC_CBRT_V3 * v) + v2 * (WRC_CBRT_V4 + WRC_CBRT_V5 * v));
     /* p (cbrt(2^r) 2^q): the same bits as (p cbrt(2^r)) 2^q (2^q scales exactly), one
      * multiplication fewer after the polynomial */
     double y = p * (root_of_2_to[r] * scale);

@@ -194,6 +194,7 @@ typedef struct wrc_row_sum {
 typedef struct wrc_checked {
     double A, B;                /* the relative curvatures, eq. (5)-(7) */
     double cos_theta;           /* |B - A| / (A + B) */
+    double half_cos_theta;      /* cos theta / 2, exactly (prepare_scalar.h) */
     double scale_num, scale_den; /* Hertz's scale c0^3 = scale_num / scale_den */
     double c0_cubed, inverse_c0_cubed; /* scale_num / scale_den and its inverse */
     double abscissa;                   /* the Hertz table's, sin(theta / 2) */

@@ -112,7 +112,7 @@ LANES void load_members(const wrc_contact *const cp[4], size_t at, v4 out[4])
 /* One group's inputs, a vector each, and what the fast test computes from them. */
 typedef struct lanes {
     v4 load, young, poisson, shear, friction, xi, eta, phi;
-    v4 A, B, cos_theta, num, den; /* curvatures or radii: as contact_verdict's */
+    v4 A, B, half_cos_theta, num, den; /* curvatures or radii: as contact_verdict's */
     v4 semi_a, semi_b;            /* given semi-axes */
 } lanes;
 
@@ -173,10 +173,11 @@ LANES v4 hertz_verdict(const wrc_contact *const cp[4], int kind, lanes *l)
     ok = both(ok, both(in(l->A, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX),
                        in(l->B, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX)));
     const v4 sum = add(l->A, l->B);
-    l->cos_theta = dvd(vabs(sub(l->B, l->A)), sum);
+    l->half_cos_theta = dvd(vabs(sub(l->B, l->A)), add(sum, sum)); /* (prepare_scalar.h) */
     l->num = mul(mul(set1(3.0), l->load), sub(set1(1.0), mul(l->poisson, l->poisson)));
     l->den = mul(mul(set1(2.0), l->young), sum);
-    ok = both(ok, le(l->cos_theta, wrc__cos_theta_kalker_limit));
+    /* cos theta <= limit as cos theta / 2 <= limit / 2 (scaled exactly) */
+    ok = both(ok, le(l->half_cos_theta, 0.5 * wrc__cos_theta_kalker_limit));
     ok = both(ok, _mm256_cmp_pd(l->num, mul(set1(WRC_HERTZ_SCALE_HI3), l->den), _CMP_LE_OQ));
     return both(ok, _mm256_cmp_pd(l->num, mul(set1(WRC_HERTZ_SCALE_LO3), l->den), _CMP_GE_OQ));
 }
@@ -207,10 +208,10 @@ LANES v4 cbrt_guess4(v4 x)
     const __m256i mantissa = _mm256_and_si256(bits, _mm256_set1_epi64x(0x000FFFFFFFFFFFFFll));
     const __m256i m_bits = _mm256_or_si256(mantissa, _mm256_set1_epi64x(0x3FF0000000000000ll));
     const v4 m = _mm256_castsi256_pd(m_bits), scale = _mm256_castsi256_pd(_mm256_slli_epi64(q, 52));
-    const v4 u = sub(mul(set1(2.0), m), set1(3.0)), u2 = mul(u, u);
-    const v4 p = add(add(set1(WRC_CBRT_P0), mul(set1(WRC_CBRT_P1), u)),
-                     mul(u2, add(add(set1(WRC_CBRT_P2), mul(set1(WRC_CBRT_P3), u)),
-                                 mul(u2, add(set1(WRC_CBRT_P4), mul(set1(WRC_CBRT_P5), u))))));
+    const v4 v = sub(m, set1(1.5)), v2 = mul(v, v); /* (cube_root.h's polynomial in v) */
+    const v4 p = add(add(set1(WRC_CBRT_P0), mul(set1(WRC_CBRT_V1), v)),
+                     mul(v2, add(add(set1(WRC_CBRT_V2), mul(set1(WRC_CBRT_V3), v)),
+                                 mul(v2, add(set1(WRC_CBRT_V4), mul(set1(WRC_CBRT_V5), v))))));
     const v4 r1 = _mm256_castsi256_pd(_mm256_cmpeq_epi64(r, _mm256_set1_epi64x(1)));
     const v4 r2 = _mm256_castsi256_pd(_mm256_cmpeq_epi64(r, _mm256_set1_epi64x(2)));
     const v4 root = pick(r1, set1(WRC_CBRT_2), pick(r2, set1(WRC_CBRT_4), set1(1.0)));
@@ -534,8 +535,8 @@ LANES int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
             s->c0_cubed = dvd(l->num, l->den);
             s->inverse_c0_cubed = dvd(l->den, l->num);
             s->at = cfg->hertz_mode == WRC_HERTZ_EXACT
-                        ? l->cos_theta
-                        : _mm256_sqrt_pd(mul(set1(0.5), sub(set1(1.0), l->cos_theta)));
+                        ? add(l->half_cos_theta, l->half_cos_theta) /* cos theta */
+                        : _mm256_sqrt_pd(sub(set1(0.5), l->half_cos_theta));
             /* the major axis lies along the direction of the smaller relative curvature */
             s->major_along_x = _mm256_cmp_pd(l->A, l->B, _CMP_LE_OQ);
         }

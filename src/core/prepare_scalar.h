@@ -109,7 +109,13 @@ static inline int wrc__semi_axes_in_domain(const wrc_contact *c)
 static inline int wrc__hertz_values(const wrc_contact *c, wrc_checked *g)
 {
     const int ok = wrc__curvatures_in_domain(&c->geometry, &g->A, &g->B);
-    g->cos_theta = fabs(g->B - g->A) / (g->A + g->B);
+    /* cos theta / 2 = |B - A| / (2 (A + B)), the bits of 0.5 (|B - A| / (A + B)) (2 (A + B)
+     * is exact, and the quotient of a contact in the domain is normal), so that the table's
+     * abscissa sqrt(0.5 (1 - cos)) = sqrt(0.5 - cos / 2), the same bits, has one
+     * operation fewer on its chain; cos theta = 2 (cos theta / 2) exactly */
+    const double sum = g->A + g->B;
+    g->half_cos_theta = fabs(g->B - g->A) / (sum + sum);
+    g->cos_theta = g->half_cos_theta + g->half_cos_theta;
     /* check_hertz_scale's c0^3 = num / den */
     g->scale_num = 3.0 * c->load * (1.0 - c->poisson * c->poisson);
     g->scale_den = 2.0 * c->young * (g->A + g->B);
@@ -140,7 +146,7 @@ static inline void wrc__hertz_inputs(const wrc_contact *c, wrc_checked *g)
         return;
     g->c0_cubed = g->scale_num / g->scale_den;
     g->inverse_c0_cubed = g->scale_den / g->scale_num;
-    g->abscissa = wrc__hertz_table_abscissa(g->cos_theta);
+    g->abscissa = sqrt(0.5 - g->half_cos_theta); /* wrc__hertz_table_abscissa's bits */
 }
 
 /* ---- the preparation ----------------------------------------------------------------- */
@@ -153,12 +159,15 @@ static inline double wrc__shear_divisor(const wrc_contact *c)
 /* The ellipse of a contact (as given, or Hertz's) and what the flexibilities divide by:
  * Kalker's g, 1 / (a b h) and sqrt(a b). For Hertz's ellipse they are taken from m and n,
  * which the table gives before the cube root is done (a/b = m/n: g = n/m), so that the
- * contact's divisions do not wait on its cube root. */
-WRC_ALWAYS_INLINE void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g,
-                                    wrc_prepared *p)
+ * contact's divisions do not wait on its cube root. The kind is read once by the caller
+ * (semi: given semi-axes), so that gcc sees that a contact of semi-axes never reads the
+ * Hertz members of *g (for its flow analysis, the stores through p could alias
+ * c->geometry.kind). */
+WRC_ALWAYS_INLINE void wrc__ellipse_of_kind(const wrc_config *cfg, const wrc_contact *c,
+                                            int semi, wrc_checked *g, wrc_prepared *p)
 {
     const double h = wrc__shear_divisor(c);
-    if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
+    if (semi) {
         const double a = c->geometry.semi_axis_a, b = c->geometry.semi_axis_b;
         p->a = a;
         p->b = b;
@@ -173,7 +182,7 @@ WRC_ALWAYS_INLINE void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c,
     g->kalker_row = WRC_KALKER_NO_ROW;
     if (cfg->hertz_mode == WRC_HERTZ_EXACT)
         wrc__hertz_exact_cos(g->cos_theta, &m, &nn, &r, NULL);
-    else
+    else /* and a guess of Kalker's row from the table's interval (kalker_lookup.h) */
         g->kalker_row =
             wrc__hertz_table_kalker_row[wrc__hertz_table_at_valid_row(g->abscissa, &m, &nn, &r)];
     const double inverse_mnh = 1.0 / (m * nn * h), root_mn = sqrt(m * nn);
@@ -189,6 +198,12 @@ WRC_ALWAYS_INLINE void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c,
     p->b = (major_along_x ? nn : m) * c0;
     g->inverse = inverse_mnh * inverse_c0 * inverse_c0;
     g->root_ab = root_mn * c0;
+}
+
+WRC_ALWAYS_INLINE void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g,
+                                    wrc_prepared *p)
+{
+    wrc__ellipse_of_kind(cfg, c, c->geometry.kind == WRC_GEOMETRY_SEMI_AXES, g, p);
 }
 
 /* Kalker's coefficients at the ellipse and the flexibilities folded into the slips;
@@ -231,10 +246,10 @@ WRC_ALWAYS_INLINE void wrc__flexibilities(const wrc_contact *c, const wrc_checke
 
 /* The preparation of one contact that passed the fast test, from its record *g. */
 WRC_ALWAYS_INLINE void wrc__prepare_checked(const wrc_config *cfg, const wrc_contact *c,
-                                            wrc_checked *g, wrc_prepared *p,
+                                            int semi, wrc_checked *g, wrc_prepared *p,
                                             wrc_kalker_cache *cache)
 {
-    wrc__ellipse(cfg, c, g, p);
+    wrc__ellipse_of_kind(cfg, c, semi, g, p);
     wrc__flexibilities(c, g, p, cache, 1.0 / cfg->pressure_sum);
 }
 
@@ -245,7 +260,8 @@ WRC_ALWAYS_INLINE int wrc__check_prepare_one(const wrc_config *cfg, const wrc_co
                                              wrc_prepared *p, wrc_kalker_cache *cache)
 {
     wrc_checked g;
-    if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
+    const int semi = c->geometry.kind == WRC_GEOMETRY_SEMI_AXES;
+    if (semi) {
         if (!wrc__material_in_domain(c) || !wrc__semi_axes_in_domain(c))
             return 0;
     } else {
@@ -253,14 +269,14 @@ WRC_ALWAYS_INLINE int wrc__check_prepare_one(const wrc_config *cfg, const wrc_co
          * comparisons after them (the values are those of wrc__contact_checked) */
         const int geometry_ok = wrc__hertz_values(c, &g);
         wrc__hertz_inputs(c, &g);
-        WRC_COMPUTED_HERE(g.cos_theta);
+        WRC_COMPUTED_HERE(g.half_cos_theta);
         WRC_COMPUTED_HERE(g.c0_cubed);
         WRC_COMPUTED_HERE(g.inverse_c0_cubed);
         WRC_COMPUTED_HERE(g.abscissa);
         if (!wrc__material_in_domain(c) || !geometry_ok || !wrc__hertz_in_domain(&g))
             return 0;
     }
-    wrc__prepare_checked(cfg, c, &g, p, cache);
+    wrc__prepare_checked(cfg, c, semi, &g, p, cache);
     return 1;
 }
 
