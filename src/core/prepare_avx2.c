@@ -113,7 +113,7 @@ LANES void load_members(const wrc_contact *const cp[4], size_t at, v4 out[4])
 typedef struct lanes {
     v4 load, young, poisson, shear, friction, xi, eta, phi;
     v4 A, B, half_cos_theta, num, den; /* curvatures or radii: as contact_verdict's */
-    v4 semi_a, semi_b;            /* given semi-axes */
+    v4 semi_a, semi_b;                 /* given semi-axes */
 } lanes;
 
 /* contact_verdict's first test: the material, friction and creepages. */
