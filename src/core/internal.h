@@ -37,6 +37,8 @@ extern const double wrc__hertz_table[][3]; /* m, n, r at sin(theta/2) = start + 
 extern const int wrc__hertz_table_count;
 extern const double wrc__hertz_table_start, wrc__hertz_table_inverse_step;
 extern const double wrc__hertz_table_measured_error; /* max relative error, measured */
+/* Kalker's row at the start of each interval of the table (a guess for the preparation) */
+extern const unsigned char wrc__hertz_table_kalker_row[];
 /* cos(theta) at which the exact ellipse has minor/major = WRC_KALKER_MIN_RATIO. */
 extern const double wrc__cos_theta_kalker_limit;
 
@@ -192,12 +194,14 @@ typedef struct wrc_row_sum {
 typedef struct wrc_checked {
     double A, B;                /* the relative curvatures, eq. (5)-(7) */
     double cos_theta;           /* |B - A| / (A + B) */
+    double half_cos_theta;      /* cos theta / 2, exactly (prepare_scalar.h) */
     double scale_num, scale_den; /* Hertz's scale c0^3 = scale_num / scale_den */
     double c0_cubed, inverse_c0_cubed; /* scale_num / scale_den and its inverse */
     double abscissa;                   /* the Hertz table's, sin(theta / 2) */
     /* the preparation's values between its passes (prepare.c), for every kind */
     double kalker_g, inverse, root_ab; /* Kalker's g, 1 / (a b h) (G = E / h), sqrt(a b) */
-    int kalker_branch;                 /* Kalker's branch a > b (for Hertz's, from m and n) */
+    int kalker_row;      /* a guess of Kalker's row (wrc__kalker_from_rows_guessed) */
+    int kalker_branch;   /* Kalker's branch a > b (for Hertz's, from m and n) */
 } wrc_checked;
 
 /* Hertz part + reference FASTSIM of one validated contact. */

@@ -13,6 +13,15 @@
 #include "internal.h"
 #include "kalker_lookup.h"
 
+/* The one contact's program is inlined whole (wrc__check_prepare_one), its record in
+ * registers: gcc's size heuristics otherwise leave a call in it, and the record in memory
+ * between the test and the preparation (+7 ns a contact). */
+#if defined(__GNUC__)
+#define WRC_ALWAYS_INLINE static inline __attribute__((always_inline))
+#else
+#define WRC_ALWAYS_INLINE static inline
+#endif
+
 /* ---- the fast test ----------------------------------------------------------------------
  * The same conditions as validate.c's detailed checks, as bare comparisons (NaN fails
  * each), so that a contact inside the domain costs a few dozen instructions; only a
@@ -55,14 +64,17 @@ static inline int wrc__curvatures_in_domain(const wrc_geometry *g, double *A, do
         *A = g->curvature_a;
         *B = g->curvature_b;
     } else {
-        const double kw = 1.0 / g->wheel_radius, krail = 1.0 / g->rail_radius;
-        *A = 0.5 * (1.0 / g->rolling_radius);
-        *B = 0.5 * (krail - kw);
+        /* half curvatures, 0.5 / R: the bits of 0.5 (1 / R) (a power of 2 scales exactly;
+         * R in range keeps every value normal), one multiplication fewer on the chain */
+        const double kw = 0.5 / g->wheel_radius, krail = 0.5 / g->rail_radius;
+        *A = 0.5 / g->rolling_radius;
+        *B = krail - kw; /* = 0.5 (1/R_r - 1/R_w) exactly */
         double larger = fabs(krail) > fabs(kw) ? fabs(krail) : fabs(kw);
+        /* validate.c's 2 B < C max(|1/R|) with both sides halved: the same verdict */
         if (g->kind != WRC_GEOMETRY_RADII ||
             !wrc__in(g->rolling_radius, WRC_RADIUS_MIN, WRC_RADIUS_MAX) ||
             !wrc__radius_ok(g->wheel_radius) || !wrc__radius_ok(g->rail_radius) ||
-            !(g->rail_radius > 0.0) || isnan(*B) || 2.0 * *B < WRC_RADII_CANCELLATION * larger)
+            !(g->rail_radius > 0.0) || isnan(*B) || *B < WRC_RADII_CANCELLATION * larger)
             return 0;
     }
     return wrc__in(*A, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX) &&
@@ -97,7 +109,13 @@ static inline int wrc__semi_axes_in_domain(const wrc_contact *c)
 static inline int wrc__hertz_values(const wrc_contact *c, wrc_checked *g)
 {
     const int ok = wrc__curvatures_in_domain(&c->geometry, &g->A, &g->B);
-    g->cos_theta = fabs(g->B - g->A) / (g->A + g->B);
+    /* cos theta / 2 = |B - A| / (2 (A + B)), the bits of 0.5 (|B - A| / (A + B)) (2 (A + B)
+     * is exact, and the quotient of a contact in the domain is normal), so that the table's
+     * abscissa sqrt(0.5 (1 - cos)) = sqrt(0.5 - cos / 2), the same bits, has one
+     * operation fewer on its chain; cos theta = 2 (cos theta / 2) exactly */
+    const double sum = g->A + g->B;
+    g->half_cos_theta = fabs(g->B - g->A) / (sum + sum);
+    g->cos_theta = g->half_cos_theta + g->half_cos_theta;
     /* check_hertz_scale's c0^3 = num / den */
     g->scale_num = 3.0 * c->load * (1.0 - c->poisson * c->poisson);
     g->scale_den = 2.0 * c->young * (g->A + g->B);
@@ -128,7 +146,7 @@ static inline void wrc__hertz_inputs(const wrc_contact *c, wrc_checked *g)
         return;
     g->c0_cubed = g->scale_num / g->scale_den;
     g->inverse_c0_cubed = g->scale_den / g->scale_num;
-    g->abscissa = wrc__hertz_table_abscissa(g->cos_theta);
+    g->abscissa = sqrt(0.5 - g->half_cos_theta); /* wrc__hertz_table_abscissa's bits */
 }
 
 /* ---- the preparation ----------------------------------------------------------------- */
@@ -141,26 +159,32 @@ static inline double wrc__shear_divisor(const wrc_contact *c)
 /* The ellipse of a contact (as given, or Hertz's) and what the flexibilities divide by:
  * Kalker's g, 1 / (a b h) and sqrt(a b). For Hertz's ellipse they are taken from m and n,
  * which the table gives before the cube root is done (a/b = m/n: g = n/m), so that the
- * contact's divisions do not wait on its cube root. */
-static inline void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g,
-                                wrc_prepared *p)
+ * contact's divisions do not wait on its cube root. The kind is read once by the caller
+ * (semi: given semi-axes), so that gcc sees that a contact of semi-axes never reads the
+ * Hertz members of *g (for its flow analysis, the stores through p could alias
+ * c->geometry.kind). */
+WRC_ALWAYS_INLINE void wrc__ellipse_of_kind(const wrc_config *cfg, const wrc_contact *c,
+                                            int semi, wrc_checked *g, wrc_prepared *p)
 {
     const double h = wrc__shear_divisor(c);
-    if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
+    if (semi) {
         const double a = c->geometry.semi_axis_a, b = c->geometry.semi_axis_b;
         p->a = a;
         p->b = b;
         g->kalker_g = wrc__kalker_g(a, b);
         g->kalker_branch = a > b;
+        g->kalker_row = WRC_KALKER_NO_ROW;
         g->inverse = 1.0 / (a * b * h);
         g->root_ab = sqrt(a * b);
         return;
     }
     double m, nn, r;
+    g->kalker_row = WRC_KALKER_NO_ROW;
     if (cfg->hertz_mode == WRC_HERTZ_EXACT)
         wrc__hertz_exact_cos(g->cos_theta, &m, &nn, &r, NULL);
-    else
-        wrc__hertz_table_at_valid(g->abscissa, &m, &nn, &r);
+    else /* and a guess of Kalker's row from the table's interval (kalker_lookup.h) */
+        g->kalker_row =
+            wrc__hertz_table_kalker_row[wrc__hertz_table_at_valid_row(g->abscissa, &m, &nn, &r)];
     const double inverse_mnh = 1.0 / (m * nn * h), root_mn = sqrt(m * nn);
     g->kalker_g = nn / m; /* n <= m */
     const double c0 = wrc__cbrt_given_inverse(g->c0_cubed, g->inverse_c0_cubed);
@@ -176,23 +200,29 @@ static inline void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc
     g->root_ab = root_mn * c0;
 }
 
+WRC_ALWAYS_INLINE void wrc__ellipse(const wrc_config *cfg, const wrc_contact *c, wrc_checked *g,
+                                    wrc_prepared *p)
+{
+    wrc__ellipse_of_kind(cfg, c, c->geometry.kind == WRC_GEOMETRY_SEMI_AXES, g, p);
+}
+
 /* Kalker's coefficients at the ellipse and the flexibilities folded into the slips;
  * inverse_sum = 1 / cfg->pressure_sum. */
-static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g,
-                                      wrc_prepared *p, wrc_kalker_cache *cache,
-                                      double inverse_sum)
+WRC_ALWAYS_INLINE void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g,
+                                          wrc_prepared *p, wrc_kalker_cache *cache,
+                                          double inverse_sum)
 {
-    const double b = p->b;
     wrc_creep_coefficients kc;
     if (cache) {
         if (!cache->valid || cache->poisson != c->poisson)
             wrc__kalker_cache_use(cache, c->poisson);
-        wrc__kalker_from_rows(&cache->rows[cache->current][0][0][0], g->kalker_branch,
-                              g->kalker_g, &kc);
+        wrc__kalker_from_rows_guessed(&cache->rows[cache->current][0][0][0], g->kalker_branch,
+                                      g->kalker_g, g->kalker_row, &kc);
     } else {
         wrc__kalker_lookup_g(g->kalker_branch, g->kalker_g, c->poisson, &kc);
     }
     /* one division (wrc__ellipse) for 1/(a b) and G/a */
+    const double b = p->b;
     const double inv_ab = g->inverse * wrc__shear_divisor(c), inv_a = b * inv_ab;
     const double G_over_a = (c->shear > 0.0 ? c->shear : c->young) * b * g->inverse;
     p->traction_scale = c->friction * c->load * inv_ab * inverse_sum; /* f N/(a b S) */
@@ -214,14 +244,24 @@ static inline void wrc__flexibilities(const wrc_contact *c, const wrc_checked *g
 #define WRC_COMPUTED_HERE(v) ((void)0)
 #endif
 
+/* The preparation of one contact that passed the fast test, from its record *g. */
+WRC_ALWAYS_INLINE void wrc__prepare_checked(const wrc_config *cfg, const wrc_contact *c,
+                                            int semi, wrc_checked *g, wrc_prepared *p,
+                                            wrc_kalker_cache *cache)
+{
+    wrc__ellipse_of_kind(cfg, c, semi, g, p);
+    wrc__flexibilities(c, g, p, cache, 1.0 / cfg->pressure_sum);
+}
+
 /* The fast test of one contact and, where it passes, its preparation into *p (the bits of
  * wrc__contact_checked() then wrc__prepare_many()), the record kept in registers. Returns
  * the verdict; *p is not written where it fails. */
-static inline int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contact *c,
-                                         wrc_prepared *p, wrc_kalker_cache *cache)
+WRC_ALWAYS_INLINE int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contact *c,
+                                             wrc_prepared *p, wrc_kalker_cache *cache)
 {
     wrc_checked g;
-    if (c->geometry.kind == WRC_GEOMETRY_SEMI_AXES) {
+    const int semi = c->geometry.kind == WRC_GEOMETRY_SEMI_AXES;
+    if (semi) {
         if (!wrc__material_in_domain(c) || !wrc__semi_axes_in_domain(c))
             return 0;
     } else {
@@ -229,15 +269,14 @@ static inline int wrc__check_prepare_one(const wrc_config *cfg, const wrc_contac
          * comparisons after them (the values are those of wrc__contact_checked) */
         const int geometry_ok = wrc__hertz_values(c, &g);
         wrc__hertz_inputs(c, &g);
-        WRC_COMPUTED_HERE(g.cos_theta);
+        WRC_COMPUTED_HERE(g.half_cos_theta);
         WRC_COMPUTED_HERE(g.c0_cubed);
         WRC_COMPUTED_HERE(g.inverse_c0_cubed);
         WRC_COMPUTED_HERE(g.abscissa);
         if (!wrc__material_in_domain(c) || !geometry_ok || !wrc__hertz_in_domain(&g))
             return 0;
     }
-    wrc__ellipse(cfg, c, &g, p);
-    wrc__flexibilities(c, &g, p, cache, 1.0 / cfg->pressure_sum);
+    wrc__prepare_checked(cfg, c, semi, &g, p, cache);
     return 1;
 }
 
