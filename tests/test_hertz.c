@@ -173,26 +173,57 @@ static void table_error_below_limit_over_its_range(void **state)
     assert_int_equal(wrc_hertz_coefficients(4.9 * deg, WRC_HERTZ_EXACT, &m, &n, &r, NULL), WRC_OK);
 }
 
-/* The error of y as cbrt(x), in ulps of y, from the cube: y - cbrt(x) = (y^3 - x) / (3 y^2)
- * to first order (the next term is 1e-16 of it), the cube in long double (64 bits: the
- * truth resolves 2^-11 ulp). Independent of any cbrt. */
+/* The error of y as cbrt(x), in ulps of the exact root c (the spacing of the doubles at
+ * c), from the cube: y - c = (y^3 - x) / (3 y^2) to first order (the next term is 1e-16 of
+ * it), the cube in long double (64 bits: the truth resolves 2^-11 ulp). Independent of any
+ * cbrt. */
 static double cbrt_error_ulps(double y, double x)
 {
     long double ly = y, d = (ly * ly * ly - (long double)x) / (3.0L * ly * ly);
     int e;
-    frexp(y, &e); /* y = f 2^e, 0.5 <= f < 1: ulp(y) = 2^(e - 53) */
+    frexpl(ly - d, &e); /* c = f 2^e, 0.5 <= f < 1: ulp(c) = 2^(e - 53) */
     return (double)(fabsl(d) / ldexpl(1.0L, e - 53));
+}
+
+/* The cube root's first guess on [1, 2) (x = m: no scaling, the polynomial alone, in
+ * doubles as the library evaluates it) within cube_root.h's E + 1e-15 (its roundings), its
+ * relative error e from the cube: with eps = y^3/m - 1 in long double (64 bits: 1e-19 of
+ * the 1e-6 measured), e = (1 + eps)^(1/3) - 1 = eps/3 - eps^2/9 + 5 eps^3/81 (the next
+ * term is below 1e-22). On 2^20 + 1 points: between them the error can exceed the
+ * points' worst only near its extrema, by |e''| h^2 / 8 with h = 2^-20 and |e''| < 1.1
+ * (p'' / f, 2 p' f' / f^2 and p (2 f'^2 / f^3 + |f''| / f^2) at most 0.22, 0.23 and 0.56
+ * for f = cbrt(m) >= 1, p <= 1.26, |p'| <= 0.34), 1.3e-13: inside the 1e-15 as well. */
+static void cube_root_guess_within_its_bound(void **state)
+{
+    (void)state;
+#if LDBL_MANT_DIG < 64
+    skip();
+#endif
+    const int points = 1 << 20;
+    double worst = 0.0, worst_m = 1.0;
+    for (int i = 0; i <= points; i++) {
+        const double m = i == points ? nextafter(2.0, 0.0) : 1.0 + (double)i / points;
+        const long double y = wrc__cbrt_guess(m), eps = y * y * y / m - 1.0L;
+        const double e = (double)fabsl(eps / 3.0L - eps * eps / 9.0L + 5.0L * eps * eps * eps / 81.0L);
+        if (!(e <= worst)) {
+            worst = e;
+            worst_m = m;
+        }
+    }
+    print_message("cube root's guess: worst relative error %.6e at %a\n", worst, worst_m);
+    assert_true(worst <= WRC_CBRT_POLY_ERROR + 1e-15 + 1.3e-13);
+    /* and not far below it: the bound is the polynomial's level, not a loose one */
+    assert_true(worst >= 0.99 * WRC_CBRT_POLY_ERROR);
 }
 
 /* wrc__cbrt (the Hertz scale's cube root) over the whole range of positive doubles:
  * log-uniform samples, both sides of every power of 2 (the exponent's remainder mod 3 and
  * the polynomial's ends), the solver's range of c0^3, the ends of its fast range, exact
  * cubes; outside its range (and for 0, subnormals, negatives, infinities, NaN) it must be
- * libm's cbrt bit for bit. Bound: 0.5 ulp (the final rounding) + 3e-4 ulp (the last step:
- * the series' s^4 term, 2.3e-20 y at |s| < 2e-5, is 2e-4 ulp, the rounding of s and of
- * the correction, which is below 1e-5 y, under 1e-4 ulp) + 1e-3 ulp (the truth's own
- * resolution, 2^-11 ulp, twice). */
-static void cube_root_within_half_an_ulp(void **state)
+ * libm's cbrt bit for bit. Bound: cube_root.h's 1.25 ulp of the exact root (derived there:
+ * 0.5 the last rounding, 0.6667 the residual's rounding over 3, 0.0785 the series cut
+ * after s^2, 1e-4 the rest) + 1e-3 ulp (the truth's own resolution, 2^-11 ulp, twice). */
+static void cube_root_within_its_bound(void **state)
 {
     (void)state;
 #if LDBL_MANT_DIG < 64
@@ -201,7 +232,7 @@ static void cube_root_within_half_an_ulp(void **state)
     uint64_t seed = test_seed(__func__, 20261213);
     test_rng rng = {seed};
     double worst = 0.0, worst_x = 0.0;
-    const double bound = 0.5 + 3e-4 + 1e-3;
+    const double bound = WRC_CBRT_BOUND_ULPS + 1e-3;
     /* the solver's c0^3: (WRC_SEMI_AXIS_MIN / 0.401)^3 to (WRC_SEMI_AXIS_MAX / 4.02)^3 */
     const double lo = pow(WRC_SEMI_AXIS_MIN / 0.401, 3), hi = pow(WRC_SEMI_AXIS_MAX / 4.02, 3);
     const double ends[] = {0x1p-1000, 0x1p1000, nextafter(0x1p1000, 0), nextafter(0x1p-1000, 1),
@@ -221,15 +252,20 @@ static void cube_root_within_half_an_ulp(void **state)
             worst_x = x;
         }
     }
-    print_message("wrc__cbrt (seed %llu): worst %.6f ulp at %a\n", (unsigned long long)seed,
-                  worst, worst_x);
-    assert_true(worst <= bound);
-    /* exact cubes give their roots exactly: k^3 2^(3j) */
+    /* exact cubes k^3 2^(3j), k < 2^17 (the cube exact): within the bound as well (they are
+     * no longer exact by construction) */
     for (int k = 1; k < (1 << 17); k += 7)
         for (int j = -300; j <= 300; j += 60) {
             double root = ldexp((double)k, j), cube = root * root * root;
-            assert_true(wrc__cbrt(cube) == root);
+            double y = wrc__cbrt(cube), e = fabs(y - root) / ldexp(0x1p-52, ilogb(root));
+            if (!(e <= worst)) {
+                worst = e;
+                worst_x = cube;
+            }
         }
+    print_message("wrc__cbrt (seed %llu): worst %.6f ulp at %a\n", (unsigned long long)seed,
+                  worst, worst_x);
+    assert_true(worst <= bound);
     /* outside its range: libm's, bit for bit (NaN as NaN) */
     const double outside[] = {0.0, -0.0, DBL_MIN, DBL_TRUE_MIN, 0x1p-1001, 0x1p1001, DBL_MAX,
                               INFINITY, -8.0, -INFINITY};
@@ -251,7 +287,8 @@ int main(void)
         cmocka_unit_test(pressure_integrates_to_load),
         cmocka_unit_test(radii_follow_the_paper),
         cmocka_unit_test(table_error_below_limit_over_its_range),
-        cmocka_unit_test(cube_root_within_half_an_ulp),
+        cmocka_unit_test(cube_root_guess_within_its_bound),
+        cmocka_unit_test(cube_root_within_its_bound),
     };
     return test_run_group("hertz", tests);
 }

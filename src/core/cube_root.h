@@ -12,37 +12,48 @@
 #include <emmintrin.h>
 #endif
 
-/* cbrt(x) within 0.5 ulp plus the error of one last step (tests/test_hertz.c measures the
- * worst over the whole range of doubles, in ulps; an exact cube gives its root exactly).
- * How: x = m 2^(3q + r) with 1 <= m < 2 from the bits; cbrt(m) by a polynomial (relative
- * error 1.8e-6) times cbrt(2^r) times 2^q; that guess y rounded to 17 bits, so that y^3 is
- * exact and d = x - y^3 too (Sterbenz: y^3 is within a factor 2 of x); then
- * cbrt(x) = y (1 - s)^(-1/3) with s = d / x, |s| < 2e-5, by the series to s^3 (the next
- * term is below 1e-19 y). Outside [2^-1000, 2^1000] (y^3 could leave the normal range)
- * and for 0, negatives, infinities and NaN: libm's cbrt. */
+/* cbrt(x) within 1.25 ulp of the exact root (ulp: the spacing of the doubles at the exact
+ * root; tests/test_hertz.c measures the worst over the whole range of doubles against the
+ * cube in long double). How: x = m 2^(3q + r) with 1 <= m < 2 from the bits; y = cbrt(m)
+ * by a polynomial (relative error E = 1.2310e-6) times cbrt(2^r) times 2^q; then one step
+ * with the residual s = (x - y^3) (1/x) and the series cbrt(x) = y (1 - s)^(-1/3) =
+ * y (1 + s/3 + 2 s^2/9 + 14 s^3/81 + ...) to s^2. The bound, with u = 2^-53 and the
+ * result's error in ulps of the exact root c (u c < 1 ulp of c):
+ * - 0.5: the last addition's rounding (where the result lies in the binade below c its
+ *   ulp is half c's, where above it is the power of 2 next to c: 0.5 of c's at most);
+ * - 0.6667: the residual's: fl(fl(y y) y) = y^3 (1 + eta), |eta| <= 2u/(1 - 2u); x - y^3
+ *   is then exact (Sterbenz: y^3 within a factor 2 of x), so s is off by |eta| (1 - s) and
+ *   a few u times |s| (the inverse, within 2u whether 1/x or den/num, and the product),
+ *   2.00002 u in all, which the step divides by 3: (2.00002/3) u y;
+ * - 0.079: the series cut after s^2: |s| <= 3 E (1 + E)^2 = 3.6930e-6, so the next terms
+ *   are 14/81 |s|^3 (1 + 1e-5) = 8.71e-18 y, which is 0.0785 ulp (u c, below an ulp, is
+ *   1.11e-16 c at least);
+ * - below 1e-4: the polynomial's own roundings and those of cbrt(2^r) and its product
+ *   (a few u of y, which move s by 1e-15 and the cut terms by nothing visible) and the
+ *   roundings of the correction itself (4u of a correction below 1.3e-6 y).
+ * 0.5 + 0.6667 + 0.0785 + 0.0001 = 1.2453 <= 1.25. E is the polynomial's worst relative
+ * error on [1, 2) (Remez, relative weight; tests/test_hertz.c measures it again, on a
+ * grid fine enough that the error between its points moves by under 1e-12). Exact cubes
+ * need not give their roots exactly (the residual's rounding can be a whole ulp off).
+ * Outside [2^-1000, 2^1000] (y^3 could leave the normal range) and for 0, negatives,
+ * infinities and NaN: libm's cbrt. */
 static inline double wrc__cbrt_given_inverse(double x, double inv_x);
 
 /* Its constants, shared with the preparation's lanes (prepare_avx2.c), which must give the
- * same bits: the polynomial's coefficients, cbrt(2) and cbrt(4), the series' terms. */
-#define WRC_CBRT_P0 1.1447129481629714
-#define WRC_CBRT_P1 0.127190822812266
-#define WRC_CBRT_P2 (-0.014109073670682443)
-#define WRC_CBRT_P3 0.0026107903428057204
-#define WRC_CBRT_P4 (-0.000641948171379821)
-#define WRC_CBRT_P5 0.00015852979140706935
-/* The polynomial in v = m - 1.5 = u / 2, its coefficients scaled by powers of 2 (exactly)
- * so that it gives the bits of the one in u, without the multiplication by 2 on the chain:
- * p = (P0 + 2 P1 v) + v^2 ((4 P2 + 8 P3 v) + v^2 (16 P4 + 32 P5 v)), u^2 = 4 fl(v^2). */
-#define WRC_CBRT_V1 (2.0 * WRC_CBRT_P1)
-#define WRC_CBRT_V2 (4.0 * WRC_CBRT_P2)
-#define WRC_CBRT_V3 (8.0 * WRC_CBRT_P3)
-#define WRC_CBRT_V4 (16.0 * WRC_CBRT_P4)
-#define WRC_CBRT_V5 (32.0 * WRC_CBRT_P5)
+ * same bits: the polynomial's coefficients in v = m - 1.5 (minimax for the relative error
+ * on v in [-0.5, 0.5], degree 5), its error bound, cbrt(2) and cbrt(4), the series' terms. */
+#define WRC_CBRT_C0 0x1.250be83bb5a02p+0
+#define WRC_CBRT_C1 0x1.047e070a9b9bfp-2
+#define WRC_CBRT_C2 (-0x1.ce52d61a485f1p-5)
+#define WRC_CBRT_C3 0x1.54cad8b98f34ap-6
+#define WRC_CBRT_C4 (-0x1.509b687227115p-7)
+#define WRC_CBRT_C5 0x1.5e85ba6411e36p-8
+#define WRC_CBRT_POLY_ERROR 1.2310e-6 /* E above, a bound (the Remez level is 1.23096e-6) */
+#define WRC_CBRT_BOUND_ULPS 1.25
 #define WRC_CBRT_2 1.2599210498948731648
 #define WRC_CBRT_4 1.5874010519681994748
 #define WRC_CBRT_S1 (1.0 / 3.0)
 #define WRC_CBRT_S2 (2.0 / 9.0)
-#define WRC_CBRT_S3 (14.0 / 81.0)
 #define WRC_CBRT_LO 0x1p-1000 /* outside [LO, HI]: libm's cbrt */
 #define WRC_CBRT_HI 0x1p1000
 static inline double wrc__cbrt(double x)
@@ -50,7 +61,7 @@ static inline double wrc__cbrt(double x)
     return wrc__cbrt_given_inverse(x, 1.0 / x);
 }
 
-/* The guess y of cbrt(x) rounded to 17 bits, x inside [WRC_CBRT_LO, WRC_CBRT_HI]. */
+/* The guess y of cbrt(x), within E + 1e-15 relative, x inside [WRC_CBRT_LO, WRC_CBRT_HI]. */
 static inline double wrc__cbrt_guess(double x)
 {
     static const double root_of_2_to[3] = {1.0, WRC_CBRT_2, WRC_CBRT_4};
@@ -78,36 +89,25 @@ static inline double wrc__cbrt_guess(double x)
     memcpy(&m, &m_bits, sizeof m);
     memcpy(&scale, &scale_bits, sizeof scale);
 #endif
-    /* cbrt(m) on [1, 2): the Chebyshev interpolant at 6 nodes, in u = 2 m - 3, evaluated
-     * in v = m - 1.5 (exact) with the same bits (WRC_CBRT_V1..5) */
+    /* cbrt(m) on [1, 2), in v = m - 1.5 (exact): two chains of half the degree */
     const double v = m - 1.5, v2 = v * v;
-    const double p = (WRC_CBRT_P0 + WRC_CBRT_V1 * v) +
-                     v2 * ((WRC_CBRT_V2 + WRC_CBRT_V3 * v) + v2 * (WRC_CBRT_V4 + WRC_CBRT_V5 * v));
+    const double p = (WRC_CBRT_C0 + WRC_CBRT_C1 * v) +
+                     v2 * ((WRC_CBRT_C2 + WRC_CBRT_C3 * v) + v2 * (WRC_CBRT_C4 + WRC_CBRT_C5 * v));
     /* p (cbrt(2^r) 2^q): the same bits as (p cbrt(2^r)) 2^q (2^q scales exactly), one
      * multiplication fewer after the polynomial */
-    double y = p * (root_of_2_to[r] * scale);
-#if defined(__SSE2__)
-    __m128i y_bits = _mm_castpd_si128(_mm_set_sd(y));
-    y_bits = _mm_and_si128(_mm_add_epi64(y_bits, _mm_set1_epi64x(1ll << 35)),
-                           _mm_set1_epi64x(~((1ll << 36) - 1))); /* 17 significant bits, rounded */
-    return _mm_cvtsd_f64(_mm_castsi128_pd(y_bits));
-#else
-    memcpy(&bits, &y, sizeof bits);
-    bits = (bits + (1ull << 35)) & ~((1ull << 36) - 1); /* 17 significant bits, rounded */
-    memcpy(&y, &bits, sizeof y);
-    return y;
-#endif
+    return p * (root_of_2_to[r] * scale);
 }
 
-/* The same with inv_x = 1/x within a few ulps (its error enters the result 1e-5 times
- * reduced), so that a loop of cube roots need not wait on a division. */
+/* The same with inv_x = 1/x within 2 ulps (as den/num for x = num/den: its error enters
+ * the result 4e-6 times reduced), so that a loop of cube roots need not wait on a
+ * division. */
 static inline double wrc__cbrt_given_inverse(double x, double inv_x)
 {
     if (!(x >= WRC_CBRT_LO && x <= WRC_CBRT_HI))
         return cbrt(x);
     const double y = wrc__cbrt_guess(x);
     const double s = (x - y * y * y) * inv_x;
-    return y + y * s * (WRC_CBRT_S1 + s * (WRC_CBRT_S2 + s * WRC_CBRT_S3));
+    return y + y * s * (WRC_CBRT_S1 + s * WRC_CBRT_S2);
 }
 
 #endif

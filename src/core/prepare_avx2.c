@@ -197,7 +197,7 @@ LANES v4 semi_axes_verdict(const wrc_contact *const cp[4], lanes *l)
     return both(ok, in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX));
 }
 
-/* cube_root.h's guess y of cbrt(x) (17 bits, rounded) for x inside [WRC_CBRT_LO, WRC_CBRT_HI]. */
+/* cube_root.h's guess y of cbrt(x) for x inside [WRC_CBRT_LO, WRC_CBRT_HI]. */
 LANES v4 cbrt_guess4(v4 x)
 {
     const __m256i bits = _mm256_castpd_si256(x);
@@ -209,24 +209,20 @@ LANES v4 cbrt_guess4(v4 x)
     const __m256i m_bits = _mm256_or_si256(mantissa, _mm256_set1_epi64x(0x3FF0000000000000ll));
     const v4 m = _mm256_castsi256_pd(m_bits), scale = _mm256_castsi256_pd(_mm256_slli_epi64(q, 52));
     const v4 v = sub(m, set1(1.5)), v2 = mul(v, v); /* (cube_root.h's polynomial in v) */
-    const v4 p = add(add(set1(WRC_CBRT_P0), mul(set1(WRC_CBRT_V1), v)),
-                     mul(v2, add(add(set1(WRC_CBRT_V2), mul(set1(WRC_CBRT_V3), v)),
-                                 mul(v2, add(set1(WRC_CBRT_V4), mul(set1(WRC_CBRT_V5), v))))));
+    const v4 p = add(add(set1(WRC_CBRT_C0), mul(set1(WRC_CBRT_C1), v)),
+                     mul(v2, add(add(set1(WRC_CBRT_C2), mul(set1(WRC_CBRT_C3), v)),
+                                 mul(v2, add(set1(WRC_CBRT_C4), mul(set1(WRC_CBRT_C5), v))))));
     const v4 r1 = _mm256_castsi256_pd(_mm256_cmpeq_epi64(r, _mm256_set1_epi64x(1)));
     const v4 r2 = _mm256_castsi256_pd(_mm256_cmpeq_epi64(r, _mm256_set1_epi64x(2)));
     const v4 root = pick(r1, set1(WRC_CBRT_2), pick(r2, set1(WRC_CBRT_4), set1(1.0)));
-    __m256i y_bits = _mm256_castpd_si256(mul(mul(p, root), scale));
-    y_bits = _mm256_and_si256(_mm256_add_epi64(y_bits, _mm256_set1_epi64x(1ll << 35)),
-                              _mm256_set1_epi64x(~((1ll << 36) - 1))); /* 17 bits, rounded */
-    return _mm256_castsi256_pd(y_bits);
+    return mul(p, mul(root, scale));
 }
 
 /* cube_root.h's last step from the guess y. */
 LANES v4 cbrt_step4(v4 x, v4 inv_x, v4 y)
 {
     const v4 s = mul(sub(x, mul(mul(y, y), y)), inv_x);
-    return add(y, mul(mul(y, s), add(set1(WRC_CBRT_S1),
-                                     mul(s, add(set1(WRC_CBRT_S2), mul(s, set1(WRC_CBRT_S3)))))));
+    return add(y, mul(mul(y, s), add(set1(WRC_CBRT_S1), mul(s, set1(WRC_CBRT_S2)))));
 }
 
 /* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]
