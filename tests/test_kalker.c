@@ -123,9 +123,11 @@ static void cache_gives_the_lookups_bits_for_any_order_of_nu(void **state)
  * wrc__prepare_many), one contact at a time with the Kalker cache, and without it. The
  * rewritten chains (1/(a b) and G/a from one division, sqrt(a b) and Kalker's g from the
  * table's m and n and the cube root's inverse) differ from the direct formulas by at most
- * about 20 roundings of eps/2 each way, 2.2e-15, and g by a few ulps, which moves C by
- * at most d ln C / d ln g < 2 times that (the table's C changes by less than 2x over
- * g in [0.1, 1]): 1e-14 bounds it. */
+ * about 20 roundings of eps/2 each way, 2.2e-15, plus the cube root's inverse
+ * 1/c0 = c0^2 (1/c0^3), off 1/c0 by 3 times c0's error (1.25 ulp, 2.8e-16: cube_root.h)
+ * and 3 roundings, 1.2e-15, twice in 1/(a b): 4.6e-15 in all; and g by a few ulps, which
+ * moves C by at most d ln C / d ln g < 2 times that (the table's C changes by less than
+ * 2x over g in [0.1, 1]): 1e-14 bounds it. */
 static double relative(double got, double want)
 {
     return want == 0.0 ? fabs(got) : fabs(got / want - 1.0);
