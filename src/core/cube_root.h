@@ -70,9 +70,14 @@ static inline double wrc__cbrt_guess(double x)
      * through a general register on the mantissa's chain: about 10 cycles fewer). */
     const __m128i bits = _mm_castpd_si128(_mm_set_sd(x));
     const __m128i t = _mm_add_epi64(_mm_srli_epi64(bits, 52), _mm_set1_epi64x(2046));
-    /* t / 3 as (t 43691) >> 17: 3 * 43691 = 2^17 + 1, exact for t < 2^17 (t <= 4093) */
-    const __m128i q = _mm_srli_epi64(_mm_mul_epu32(t, _mm_set1_epi64x(43691)), 17);
-    const int r = _mm_cvtsi128_si32(_mm_sub_epi64(t, _mm_add_epi64(q, _mm_add_epi64(q, q))));
+    /* t / 3 as (t 43691) >> 17: 3 * 43691 = 2^17 + 1, so with t = 3 q + r,
+     * t 43691 = q 2^17 + q + 43691 r, and q + 43691 r < 2^17 (q <= 1364): q exact for
+     * t < 2^17 (t <= 4093), and r in the low 17 bits, which are q < 2^11 for r = 0,
+     * 43691 + q < 2^16 with bit 15 set for r = 1, 87382 + q with bit 16 set and bit 15
+     * clear for r = 2: r = (t 43691 >> 15) & 3 */
+    const __m128i product = _mm_mul_epu32(t, _mm_set1_epi64x(43691));
+    const __m128i q = _mm_srli_epi64(product, 17);
+    const int r = _mm_cvtsi128_si32(_mm_srli_epi64(product, 15)) & 3;
     const __m128i m_bits = _mm_or_si128(_mm_and_si128(bits, _mm_set1_epi64x(0x000FFFFFFFFFFFFFll)),
                                         _mm_set1_epi64x(0x3FF0000000000000ll));
     const double m = _mm_cvtsd_f64(_mm_castsi128_pd(m_bits));

@@ -202,9 +202,9 @@ LANES v4 cbrt_guess4(v4 x)
 {
     const __m256i bits = _mm256_castpd_si256(x);
     const __m256i t = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(2046));
-    /* t / 3 as (t 43691) >> 17: 3 * 43691 = 2^17 + 1, exact for t < 2^17 (t <= 4093) */
-    const __m256i q = _mm256_srli_epi64(_mm256_mul_epu32(t, _mm256_set1_epi64x(43691)), 17);
-    const __m256i r = _mm256_sub_epi64(t, _mm256_add_epi64(q, _mm256_add_epi64(q, q)));
+    /* t / 3 as (t 43691) >> 17 and r = t - 3 q in bits 15 and 16 (cube_root.h) */
+    const __m256i product = _mm256_mul_epu32(t, _mm256_set1_epi64x(43691));
+    const __m256i q = _mm256_srli_epi64(product, 17);
     const __m256i mantissa = _mm256_and_si256(bits, _mm256_set1_epi64x(0x000FFFFFFFFFFFFFll));
     const __m256i m_bits = _mm256_or_si256(mantissa, _mm256_set1_epi64x(0x3FF0000000000000ll));
     const v4 m = _mm256_castsi256_pd(m_bits), scale = _mm256_castsi256_pd(_mm256_slli_epi64(q, 52));
@@ -212,8 +212,9 @@ LANES v4 cbrt_guess4(v4 x)
     const v4 p = add(add(set1(WRC_CBRT_C0), mul(set1(WRC_CBRT_C1), v)),
                      mul(v2, add(add(set1(WRC_CBRT_C2), mul(set1(WRC_CBRT_C3), v)),
                                  mul(v2, add(set1(WRC_CBRT_C4), mul(set1(WRC_CBRT_C5), v))))));
-    const v4 r1 = _mm256_castsi256_pd(_mm256_cmpeq_epi64(r, _mm256_set1_epi64x(1)));
-    const v4 r2 = _mm256_castsi256_pd(_mm256_cmpeq_epi64(r, _mm256_set1_epi64x(2)));
+    /* the blends read the sign bits only: bit 15 (r = 1) and bit 16 (r = 2) moved there */
+    const v4 r1 = _mm256_castsi256_pd(_mm256_slli_epi64(product, 48));
+    const v4 r2 = _mm256_castsi256_pd(_mm256_slli_epi64(product, 47));
     const v4 root = pick(r1, set1(WRC_CBRT_2), pick(r2, set1(WRC_CBRT_4), set1(1.0)));
     return mul(p, mul(root, scale));
 }
