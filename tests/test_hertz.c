@@ -188,13 +188,15 @@ static double cbrt_error_ulps(double y, double x)
 }
 
 /* The cube root's first guess on [1, 2) (x = m: no scaling, the polynomial alone, in
- * doubles as the library evaluates it) within cube_root.h's E + 1e-15 (its roundings), its
+ * doubles as the library evaluates it) within cube_root.h's E + 1e-14 (its roundings: at
+ * most 6 on a path, each u of at most sum |c_k| 2^k = 6.63, 4.4e-15, and the
+ * coefficients' own, 3.7e-16), its
  * relative error e from the cube: with eps = y^3/m - 1 in long double (64 bits: 1e-19 of
  * the 1e-6 measured), e = (1 + eps)^(1/3) - 1 = eps/3 - eps^2/9 + 5 eps^3/81 (the next
  * term is below 1e-22). On 2^20 + 1 points: between them the error can exceed the
  * points' worst only near its extrema, by |e''| h^2 / 8 with h = 2^-20 and |e''| < 1.1
  * (p'' / f, 2 p' f' / f^2 and p (2 f'^2 / f^3 + |f''| / f^2) at most 0.22, 0.23 and 0.56
- * for f = cbrt(m) >= 1, p <= 1.26, |p'| <= 0.34), 1.3e-13: inside the 1e-15 as well. */
+ * for f = cbrt(m) >= 1, p <= 1.26, |p'| <= 0.34), 1.3e-13. */
 static void cube_root_guess_within_its_bound(void **state)
 {
     (void)state;
@@ -213,7 +215,7 @@ static void cube_root_guess_within_its_bound(void **state)
         }
     }
     print_message("cube root's guess: worst relative error %.6e at %a\n", worst, worst_m);
-    assert_true(worst <= WRC_CBRT_POLY_ERROR + 1e-15 + 1.3e-13);
+    assert_true(worst <= WRC_CBRT_POLY_ERROR + 1e-14 + 1.3e-13);
     /* and not far below it: the bound is the polynomial's level, not a loose one */
     assert_true(worst >= 0.99 * WRC_CBRT_POLY_ERROR);
 }

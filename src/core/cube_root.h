@@ -29,7 +29,7 @@
  *   are 14/81 |s|^3 (1 + 1e-5) = 8.71e-18 y, which is 0.0785 ulp (u c, below an ulp, is
  *   1.11e-16 c at least);
  * - below 1e-4: the polynomial's own roundings and those of cbrt(2^r) and its product
- *   (a few u of y, which move s by 1e-15 and the cut terms by nothing visible) and the
+ *   (under 1e-14 of y, which move s by 3e-14 and the cut terms by nothing visible) and the
  *   roundings of the correction itself (4u of a correction below 1.3e-6 y).
  * 0.5 + 0.6667 + 0.0785 + 0.0001 = 1.2453 <= 1.25. E is the polynomial's worst relative
  * error on [1, 2) (Remez, relative weight; tests/test_hertz.c measures it again, on a
@@ -40,13 +40,15 @@
 static inline double wrc__cbrt_given_inverse(double x, double inv_x);
 
 /* Its constants, shared with the preparation's lanes (prepare_avx2.c), which must give the
- * same bits: the polynomial's coefficients in v = m - 1.5 (minimax for the relative error
- * on v in [-0.5, 0.5], degree 5), its error bound, cbrt(2) and cbrt(4), the series' terms. */
-#define WRC_CBRT_C0 0x1.250be83bb5a02p+0
-#define WRC_CBRT_C1 0x1.047e070a9b9bfp-2
-#define WRC_CBRT_C2 (-0x1.ce52d61a485f1p-5)
-#define WRC_CBRT_C3 0x1.54cad8b98f34ap-6
-#define WRC_CBRT_C4 (-0x1.509b687227115p-7)
+ * same bits: the polynomial's coefficients in m (minimax for the relative error on [1, 2],
+ * degree 5, found in v = m - 1.5 and expanded in m: in m no subtraction on the chain, and
+ * sum |c_k| 2^k = 6.63 keeps its roundings below 1e-14), its error bound, cbrt(2) and
+ * cbrt(4), the series' terms. */
+#define WRC_CBRT_C0 0x1.e4b0cc6cb5b93p-2
+#define WRC_CBRT_C1 0x1.ad234f657ddc2p-1
+#define WRC_CBRT_C2 (-0x1.e07d7d12673cep-2)
+#define WRC_CBRT_C3 0x1.9f49a9505d20fp-3
+#define WRC_CBRT_C4 (-0x1.9cc438da5a897p-5)
 #define WRC_CBRT_C5 0x1.5e85ba6411e36p-8
 #define WRC_CBRT_POLY_ERROR 1.2310e-6 /* E above, a bound (the Remez level is 1.23096e-6) */
 #define WRC_CBRT_BOUND_ULPS 1.25
@@ -61,7 +63,7 @@ static inline double wrc__cbrt(double x)
     return wrc__cbrt_given_inverse(x, 1.0 / x);
 }
 
-/* The guess y of cbrt(x), within E + 1e-15 relative, x inside [WRC_CBRT_LO, WRC_CBRT_HI]. */
+/* The guess y of cbrt(x), within E + 1e-14 relative, x inside [WRC_CBRT_LO, WRC_CBRT_HI]. */
 static inline double wrc__cbrt_guess(double x)
 {
     static const double root_of_2_to[3] = {1.0, WRC_CBRT_2, WRC_CBRT_4};
@@ -94,10 +96,10 @@ static inline double wrc__cbrt_guess(double x)
     memcpy(&m, &m_bits, sizeof m);
     memcpy(&scale, &scale_bits, sizeof scale);
 #endif
-    /* cbrt(m) on [1, 2), in v = m - 1.5 (exact): two chains of half the degree */
-    const double v = m - 1.5, v2 = v * v;
-    const double p = (WRC_CBRT_C0 + WRC_CBRT_C1 * v) +
-                     v2 * ((WRC_CBRT_C2 + WRC_CBRT_C3 * v) + v2 * (WRC_CBRT_C4 + WRC_CBRT_C5 * v));
+    /* cbrt(m) on [1, 2): two chains of half the degree */
+    const double m2 = m * m;
+    const double p = (WRC_CBRT_C0 + WRC_CBRT_C1 * m) +
+                     m2 * ((WRC_CBRT_C2 + WRC_CBRT_C3 * m) + m2 * (WRC_CBRT_C4 + WRC_CBRT_C5 * m));
     /* p (cbrt(2^r) 2^q): the same bits as (p cbrt(2^r)) 2^q (2^q scales exactly), one
      * multiplication fewer after the polynomial */
     return p * (root_of_2_to[r] * scale);

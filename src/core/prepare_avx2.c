@@ -208,10 +208,10 @@ LANES v4 cbrt_guess4(v4 x)
     const __m256i mantissa = _mm256_and_si256(bits, _mm256_set1_epi64x(0x000FFFFFFFFFFFFFll));
     const __m256i m_bits = _mm256_or_si256(mantissa, _mm256_set1_epi64x(0x3FF0000000000000ll));
     const v4 m = _mm256_castsi256_pd(m_bits), scale = _mm256_castsi256_pd(_mm256_slli_epi64(q, 52));
-    const v4 v = sub(m, set1(1.5)), v2 = mul(v, v); /* (cube_root.h's polynomial in v) */
-    const v4 p = add(add(set1(WRC_CBRT_C0), mul(set1(WRC_CBRT_C1), v)),
-                     mul(v2, add(add(set1(WRC_CBRT_C2), mul(set1(WRC_CBRT_C3), v)),
-                                 mul(v2, add(set1(WRC_CBRT_C4), mul(set1(WRC_CBRT_C5), v))))));
+    const v4 m2 = mul(m, m); /* (cube_root.h's polynomial) */
+    const v4 p = add(add(set1(WRC_CBRT_C0), mul(set1(WRC_CBRT_C1), m)),
+                     mul(m2, add(add(set1(WRC_CBRT_C2), mul(set1(WRC_CBRT_C3), m)),
+                                 mul(m2, add(set1(WRC_CBRT_C4), mul(set1(WRC_CBRT_C5), m))))));
     /* the blends read the sign bits only: bit 15 (r = 1) and bit 16 (r = 2) moved there */
     const v4 r1 = _mm256_castsi256_pd(_mm256_slli_epi64(product, 48));
     const v4 r2 = _mm256_castsi256_pd(_mm256_slli_epi64(product, 47));
