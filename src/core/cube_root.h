@@ -26,14 +26,14 @@
  *   a few u times |s| (the inverse, within 2u whether 1/x or den/num, and the product),
  *   2.00002 u in all, which the step divides by 3: (2.00002/3) u y;
  * - 0.079: the series cut after s^2: |s| <= 3 E (1 + E)^2 = 3.6930e-6, so the next terms
- *   are 14/81 |s|^3 (1 + 1e-5) = 8.71e-18 y, which is 0.0785 ulp (u c, below an ulp, is
- *   1.11e-16 c at least);
+ *   are 14/81 |s|^3 (1 + 1e-5) = 8.71e-18 y, which is 0.0785 ulp (an ulp of c is more
+ *   than u c = 1.11e-16 c);
  * - below 1e-4: the polynomial's own roundings and those of cbrt(2^r) and its product
  *   (under 1e-14 of y, which move s by 3e-14 and the cut terms by nothing visible) and the
  *   roundings of the correction itself (4u of a correction below 1.3e-6 y).
  * 0.5 + 0.6667 + 0.0785 + 0.0001 = 1.2453 <= 1.25. E is the polynomial's worst relative
  * error on [1, 2) (Remez, relative weight; tests/test_hertz.c measures it again, on a
- * grid fine enough that the error between its points moves by under 1e-12). Exact cubes
+ * grid fine enough that the error between its points adds under 1.3e-13). Exact cubes
  * need not give their roots exactly (the residual's rounding can be a whole ulp off).
  * Outside [2^-1000, 2^1000] (y^3 could leave the normal range) and for 0, negatives,
  * infinities and NaN: libm's cbrt. */
