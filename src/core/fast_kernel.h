@@ -250,6 +250,21 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
 #if HVW < VW
     WRC_CAT(NAME, _one_state_hv) lone_half;
 #endif
+    /* the rows the vectors hold (no more than they write: a bound the compiler sees) */
+    const int lanes = nv * VW + (half ? HVW : 0);
+    const int n0 = cfg->grid_y < lanes ? cfg->grid_y : lanes;
+    /* with 2 or 3 full vectors, the areas first: their row-order sum then runs beside
+     * the cells, not after them (with 1, measured slower: float 10x10 on Zen 1) */
+    REAL area = 0;
+    if (nv > 1) {
+        WRC_CAT(NAME, _one_area_v)(cfg, p, 0, nv, o);
+#if HVW < VW
+        if (half)
+            WRC_CAT(NAME, _one_area_hv)(cfg, p, nv * VW, 1, o);
+#endif
+        for (int r = 0; r < n0; r++)
+            area += o[4][r];
+    }
     if (nv == 3)
         WRC_CAT(NAME, _one_group_v)(cfg, p, 2 * VW, 1, last, &st[1]);
 #if HVW < VW
@@ -266,13 +281,21 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
         WRC_CAT(NAME, _one_finish_hv)(cfg, p, nv * VW, 1, &lone_half, o);
 #endif
     WRC_CAT(NAME, _one_finish_v)(cfg, p, 0, first, &st[0], o);
-    REAL fx = 0, fy = 0, mz = 0, adhered = 0, area = 0;
-    for (int r = 0; r < cfg->grid_y; r++) {
+    if (nv == 1) {
+        WRC_CAT(NAME, _one_area_v)(cfg, p, 0, 1, o);
+#if HVW < VW
+        if (half)
+            WRC_CAT(NAME, _one_area_hv)(cfg, p, VW, 1, o);
+#endif
+    }
+    REAL fx = 0, fy = 0, mz = 0, adhered = 0;
+    for (int r = 0; r < n0; r++) {
         fx += o[0][r];
         fy += o[1][r];
         mz += o[2][r];
         adhered += o[3][r];
-        area += o[4][r];
+        if (nv == 1)
+            area += o[4][r];
     }
     wrc__set_result(out, p, (double)fx, (double)fy, (double)mz,
                     area > 0 ? (double)(adhered / area) : 0.0);

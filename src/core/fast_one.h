@@ -8,6 +8,7 @@
 #define O_VEC WRC_CAT(NAME, WRC_CAT(_one_vec, OSFX))
 #define O_ROWS WRC_CAT(NAME, WRC_CAT(_one_rows, OSFX))
 #define O_SUMS WRC_CAT(NAME, WRC_CAT(_one_sums, OSFX))
+#define O_AREA WRC_CAT(NAME, WRC_CAT(_one_area, OSFX))
 #define O_SLIP WRC_CAT(NAME, WRC_CAT(_one_slip, OSFX))
 #define O_GROUP WRC_CAT(NAME, WRC_CAT(_one_group, OSFX))
 #define O_STATE WRC_CAT(NAME, WRC_CAT(_one_state, OSFX))
@@ -74,6 +75,22 @@ O_SUMS(const wrc_config *cfg, const wrc_prepared *p, int r0, int U, const OT *sf
         OP(STOREU)(o[1] + r, OP(MUL)(sfy[u], dA));
         OP(STOREU)(o[2] + r, OP(MUL)(OP(SUB)(OP(MUL)(ay, sxp), OP(MUL)(y, sfx[u])), dA));
         OP(STOREU)(o[3] + r, OP(MUL)(OP(SUB)(m0v, nslip), dA));
+    }
+}
+
+/* The rows' areas m0 dA of U vectors from row r0 to o[4], formed as O_SUMS forms dA: they
+ * need only pass 1's tables, so ONE_FN sums them before the cells. */
+static inline __attribute__((always_inline)) void
+O_AREA(const wrc_config *cfg, const wrc_prepared *p, int r0, int U, ONE_SUMS o)
+{
+    const REAL *sqt = LANE_TABLES(cfg->tables)->sq;
+    const OT a = OP(SET1)((REAL)p->a), tim = OP(SET1)(LANE_TABLES(cfg->tables)->two_inv_m0);
+    const OT bdy = OP(SET1)((REAL)p->b * LANE_TABLES(cfg->tables)->two_inv_n0);
+    const OT m0v = OP(SET1)((REAL)cfg->grid_x);
+    WRC_UNROLLED
+    for (int u = 0; u < U; u++) {
+        const int r = r0 + u * OW;
+        OT dA = OP(MUL)(OP(MUL)(OP(MUL)(a, OP(LOADU)(sqt + r)), tim), bdy);
         OP(STOREU)(o[4] + r, OP(MUL)(m0v, dA));
     }
 }
@@ -208,6 +225,7 @@ O_FINISH(const wrc_config *cfg, const wrc_prepared *p, int r0, const int U, O_ST
 #undef O_FINISH
 #undef O_SLIP
 #undef O_SUMS
+#undef O_AREA
 #undef O_ROWS
 #undef O_VEC
 #undef OW
