@@ -253,10 +253,13 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
     /* the rows the vectors hold (no more than they write: a bound the compiler sees) */
     const int lanes = nv * VW + (half ? HVW : 0);
     const int n0 = cfg->grid_y < lanes ? cfg->grid_y : lanes;
-    /* with 2 or 3 full vectors, the areas first: their row-order sum then runs beside
-     * the cells, not after them (with 1, measured slower: float 10x10 on Zen 1) */
+    /* with 2 or 3 full AVX2 vectors, the areas first: their row-order sum then runs
+     * beside the cells, not after them (measured on Zen 1: 5 % faster at double 10x10,
+     * 2 to 3 % at double 12x12 and float 20x20; slower with 1 vector, float 10x10 by 5 %,
+     * and with SSE2's 3 vectors, generic float 10x10 by 3 %) */
+    const int area_first = nv > 1 && HVW < VW;
     REAL area = 0;
-    if (nv > 1) {
+    if (area_first) {
         WRC_CAT(NAME, _one_area_v)(cfg, p, 0, nv, o);
 #if HVW < VW
         if (half)
@@ -281,11 +284,11 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
         WRC_CAT(NAME, _one_finish_hv)(cfg, p, nv * VW, 1, &lone_half, o);
 #endif
     WRC_CAT(NAME, _one_finish_v)(cfg, p, 0, first, &st[0], o);
-    if (nv == 1) {
-        WRC_CAT(NAME, _one_area_v)(cfg, p, 0, 1, o);
+    if (!area_first) {
+        WRC_CAT(NAME, _one_area_v)(cfg, p, 0, nv, o);
 #if HVW < VW
         if (half)
-            WRC_CAT(NAME, _one_area_hv)(cfg, p, VW, 1, o);
+            WRC_CAT(NAME, _one_area_hv)(cfg, p, nv * VW, 1, o);
 #endif
     }
     REAL fx = 0, fy = 0, mz = 0, adhered = 0;
@@ -294,7 +297,7 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
         fy += o[1][r];
         mz += o[2][r];
         adhered += o[3][r];
-        if (nv == 1)
+        if (!area_first)
             area += o[4][r];
     }
     wrc__set_result(out, p, (double)fx, (double)fy, (double)mz,
