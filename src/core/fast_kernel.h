@@ -223,11 +223,26 @@ typedef V VT;
 #include "fast_one.h"
 #endif
 
+/* The rows' areas of a call of one contact to o[4]: nv full vectors, then the half one */
+static inline __attribute__((always_inline)) void
+WRC_CAT(NAME, _one_areas)(const wrc_config *cfg, const wrc_prepared *p, int nv, int half,
+                          ONE_SUMS o)
+{
+    WRC_CAT(NAME, _one_area_v)(cfg, p, 0, nv, o);
+#if HVW < VW
+    if (half)
+        WRC_CAT(NAME, _one_area_hv)(cfg, p, nv * VW, 1, o);
+#else
+    (void)half;
+#endif
+}
+
 /* A call of one contact whose rows fit in U <= 3 vectors (no row with f = 0): the first
  * one or two full vectors as one group, the third (as a vector of half the width where
  * its rows fit in one, `half`) as a group of its own, with pass 1 in registers, no lane
  * arrays and no padding copies, the rows' sums in row order straight to the result, as
- * wrc__finish_rows() sums them. The third group's cells run first, then the first
+ * wrc__finish_rows() sums them (the areas m0 dA first where that measured faster:
+ * below). The third group's cells run first, then the first
  * group's, and only then each group's trailing edge and sums (O_FINISH): the third's
  * divisions at its slipping cells (the last cells, mostly) overlap the first group's
  * cells. On Zen 1, against each vector a group of its own (the order before): within 2 %
@@ -260,11 +275,7 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
     const int area_first = nv > 1 && HVW < VW;
     REAL area = 0;
     if (area_first) {
-        WRC_CAT(NAME, _one_area_v)(cfg, p, 0, nv, o);
-#if HVW < VW
-        if (half)
-            WRC_CAT(NAME, _one_area_hv)(cfg, p, nv * VW, 1, o);
-#endif
+        WRC_CAT(NAME, _one_areas)(cfg, p, nv, half, o);
         for (int r = 0; r < n0; r++)
             area += o[4][r];
     }
@@ -284,13 +295,8 @@ ONE_FN(const wrc_config *cfg, const wrc_prepared *p, wrc_result *out, const int 
         WRC_CAT(NAME, _one_finish_hv)(cfg, p, nv * VW, 1, &lone_half, o);
 #endif
     WRC_CAT(NAME, _one_finish_v)(cfg, p, 0, first, &st[0], o);
-    if (!area_first) {
-        WRC_CAT(NAME, _one_area_v)(cfg, p, 0, nv, o);
-#if HVW < VW
-        if (half)
-            WRC_CAT(NAME, _one_area_hv)(cfg, p, nv * VW, 1, o);
-#endif
-    }
+    if (!area_first)
+        WRC_CAT(NAME, _one_areas)(cfg, p, nv, half, o);
     REAL fx = 0, fy = 0, mz = 0, adhered = 0;
     for (int r = 0; r < n0; r++) {
         fx += o[0][r];
