@@ -94,6 +94,13 @@ if(WRC_WITH_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86"
   list(APPEND WRC_DEFINITIONS WRC_HAVE_AVX2_KERNEL)
 endif()
 
+# The scalar preparation must give the lanes' bits on every target: no contraction into
+# FMA where the baseline has it (aarch64, or -march=native), as prepare_avx2.c above.
+if(CMAKE_C_COMPILER_ID MATCHES "^(GNU|Clang|AppleClang)$")
+  set_property(SOURCE src/core/prepare.c src/core/validate.c src/core/hertz.c src/core/kalker.c
+    APPEND PROPERTY COMPILE_OPTIONS "-ffp-contract=off")
+endif()
+
 # A diagnostic build: the fast kernels count the square roots and divisions they run
 # (wrc__divider_lanes), which bench kernels and test_kernels set against their replay of
 # the kernel's vectors on the reference slip map. Off in every normal build.

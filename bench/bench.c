@@ -193,22 +193,26 @@ int bench_time_solve_blocks(wrc_solver *s, const wrc_contact *c, size_t n, wrc_r
 {
     progress_step();
     enum { CAP = 1 << 16, MIN_SAMPLES = 5 };
-    double *samples = malloc(CAP * sizeof *samples), one = INFINITY;
+    double *samples = malloc(CAP * sizeof *samples);
     if (!samples)
         return 0;
-    for (int w = 0; w < 3; w++) { /* warm caches, threads and devices; the fastest call */
-        double t0 = bench_now();
+    /* warm caches, threads and devices; then 16 calls timed together size the block */
+    enum { WARM = 3, SIZING = 16 };
+    double t0 = 0;
+    for (int w = 0; w < WARM + SIZING; w++) {
+        if (w == WARM)
+            t0 = bench_now();
         if (wrc_solve(s, c, n, r, NULL) != WRC_OK) {
             free(samples);
             return 0;
         }
-        one = fmin(one, bench_now() - t0);
     }
+    double one = (bench_now() - t0) / SIZING;
     size_t k = one >= BENCH_BLOCK_S ? 1 : (size_t)ceil(BENCH_BLOCK_S / fmax(one, 1e-9));
     size_t calls = 0;
     double start = bench_now();
     while (calls < CAP && (calls < MIN_SAMPLES || bench_now() - start < seconds)) {
-        double t0 = bench_now();
+        t0 = bench_now();
         for (size_t i = 0; i < k; i++)
             if (wrc_solve(s, c, n, r, NULL) != WRC_OK) {
                 free(samples);

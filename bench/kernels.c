@@ -334,8 +334,17 @@ static double time_kernel_only(wrc_kernel kernel, wrc_precision prec, int grid,
     }
     for (size_t k = 0; k < n; k++)
         wrc__prepare(&cfg, &c[k], &prep[k], &ws.kalker);
-    /* passes in blocks spanning BENCH_BLOCK_S, as bench_time_solve_blocks() times calls */
-    size_t calls = 0, block = n >= 64 ? 1 : (size_t)ceil(BENCH_BLOCK_S / (n * 100e-9));
+    /* passes in blocks spanning BENCH_BLOCK_S, as bench_time_solve_blocks() times calls:
+     * 16 passes timed together size the block */
+    enum { SIZING = 16 };
+    double t_sizing = bench_now();
+    for (int pass = 0; pass < SIZING; pass++)
+        for (size_t base = 0; base < n; base += ws.chunk)
+            rows(&cfg, prep + base, n - base < ws.chunk ? n - base : ws.chunk, res + base,
+                 ws.scratch);
+    double one = (bench_now() - t_sizing) / SIZING;
+    size_t calls = 0;
+    size_t block = one >= BENCH_BLOCK_S ? 1 : (size_t)ceil(BENCH_BLOCK_S / fmax(one, 1e-9));
     double start = bench_now();
     while (calls < CAP && (calls < 5 || bench_now() - start < seconds)) {
         double t0 = bench_now();

@@ -64,8 +64,9 @@ static void circle_is_round(void **state)
          * approach is a^2 / R. */
         double R = 1.0 / (2.0 * 1.5), Es = in.young / (2.0 * (1.0 - in.poisson * in.poisson));
         double a = cbrt(3.0 * in.load * R / (4.0 * Es));
-        /* 1e-12: the bound on m = 1 above; the two cube roots (wrc__cbrt within 1.25 ulp,
-         * libm's within 3.4 ulp here) and c0^3's roundings add under 1.5e-15 to it */
+        /* 1e-12: the bound on m = 1 above; the two cube roots (wrc__cbrt within 1.25 ulp;
+         * libm's 3.4 ulp at most as measured here, not a documented bound, but even 100
+         * ulp would be 1.1e-14) and c0^3's roundings add under 1.5e-15 to it */
         assert_close(h.a, a, 1e-12, 0);
         assert_close(h.approach, a * a / R, 1e-10, 0);
     }

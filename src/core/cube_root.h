@@ -20,7 +20,9 @@
  * y (1 + s/3 + 2 s^2/9 + 14 s^3/81 + ...) to s^2. The bound, with u = 2^-53 and the
  * result's error in ulps of the exact root c (u c < 1 ulp of c):
  * - 0.5: the last addition's rounding (where the result lies in the binade below c its
- *   ulp is half c's, where above it is the power of 2 next to c: 0.5 of c's at most);
+ *   ulp is half c's; where it rounds up into the binade above c it is the power of 2 next
+ *   to c, nearer to c than the value before the rounding, so that this term and the
+ *   others together stay under their sum);
  * - 0.6667: the residual's: fl(fl(y y) y) = y^3 (1 + eta), |eta| <= 2u/(1 - 2u); x - y^3
  *   is then exact (Sterbenz: y^3 within a factor 2 of x), so s is off by |eta| (1 - s) and
  *   a few u times |s| (the inverse, within 2u whether 1/x or den/num, and the product),

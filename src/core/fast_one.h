@@ -53,8 +53,9 @@ O_ROWS(const wrc_config *cfg, const wrc_prepared *p, int r0, int U, O_VEC *m)
     }
 }
 
-/* The rows' sums of O_GROUP's vectors to o, the operations of SUMS_FN (y, a(y) and
- * dA formed again as pass 1 forms them). */
+/* The rows' sums of O_GROUP's vectors to o[0..3] (the forces, the moment, the adhered
+ * area; O_AREA writes the area, o[4]), the operations of SUMS_FN (y, a(y) and dA formed
+ * again as pass 1 forms them). */
 static inline __attribute__((always_inline)) void
 O_SUMS(const wrc_config *cfg, const wrc_prepared *p, int r0, int U, const OT *sfx,
        const OT *sfy, const O_VEC *m, int all_slip, ONE_SUMS o)

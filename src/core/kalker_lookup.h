@@ -49,7 +49,7 @@ static inline void wrc__kalker_from_rows(const double *rows, int branch, double 
  * guess is right (u = 10 g - 1 in [row, row + 1), so that locate_g's row is it and its
  * weight u - row needs no clamp) the rows' loads need not wait on g, nor the weight on
  * the conversion of u to an integer and back; elsewhere locate_g. The same bits. */
-#define WRC_KALKER_NO_ROW 100
+#define WRC_KALKER_NO_ROW 100 /* never in [0, 1) from w below: g = min/max <= 1 */
 static inline void wrc__kalker_from_rows_guessed(const double *rows, int branch, double g,
                                                  int row, wrc_creep_coefficients *out)
 {
