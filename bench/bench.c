@@ -177,6 +177,13 @@ int bench_time_solve(wrc_solver *s, const wrc_contact *c, size_t n, wrc_result *
     return 1;
 }
 
+size_t bench_block_size(double seconds_per_call)
+{
+    if (!(seconds_per_call < BENCH_BLOCK_S))
+        return 1;
+    return (size_t)ceil(BENCH_BLOCK_S / fmax(seconds_per_call, 1e-9));
+}
+
 double bench_clock_cost(void)
 {
     enum { READS = 4096 };
@@ -207,8 +214,7 @@ int bench_time_solve_blocks(wrc_solver *s, const wrc_contact *c, size_t n, wrc_r
             return 0;
         }
     }
-    double one = (bench_now() - t0) / SIZING;
-    size_t k = one >= BENCH_BLOCK_S ? 1 : (size_t)ceil(BENCH_BLOCK_S / fmax(one, 1e-9));
+    size_t k = bench_block_size((bench_now() - t0) / SIZING);
     size_t calls = 0;
     double start = bench_now();
     while (calls < CAP && (calls < MIN_SAMPLES || bench_now() - start < seconds)) {

@@ -46,6 +46,8 @@ double bench_clock_cost(void);
  * memory. For latency distributions (p99.9 of a step) use bench_time_solve(), call by
  * call. */
 #define BENCH_BLOCK_S 5e-6
+/* Consecutive calls a sample needs to span BENCH_BLOCK_S, from one call's seconds. */
+size_t bench_block_size(double seconds_per_call);
 int bench_time_solve_blocks(wrc_solver *s, const wrc_contact *c, size_t n, wrc_result *r,
                             double seconds, double *median, size_t *block);
 

@@ -342,9 +342,7 @@ static double time_kernel_only(wrc_kernel kernel, wrc_precision prec, int grid,
         for (size_t base = 0; base < n; base += ws.chunk)
             rows(&cfg, prep + base, n - base < ws.chunk ? n - base : ws.chunk, res + base,
                  ws.scratch);
-    double one = (bench_now() - t_sizing) / SIZING;
-    size_t calls = 0;
-    size_t block = one >= BENCH_BLOCK_S ? 1 : (size_t)ceil(BENCH_BLOCK_S / fmax(one, 1e-9));
+    size_t calls = 0, block = bench_block_size((bench_now() - t_sizing) / SIZING);
     double start = bench_now();
     while (calls < CAP && (calls < 5 || bench_now() - start < seconds)) {
         double t0 = bench_now();
