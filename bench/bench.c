@@ -196,7 +196,7 @@ double bench_clock_cost(void)
 }
 
 int bench_time_solve_blocks(wrc_solver *s, const wrc_contact *c, size_t n, wrc_result *r,
-                            double seconds, double *median, size_t *block)
+                            double seconds, double *median)
 {
     progress_step();
     enum { CAP = 1 << 16, MIN_SAMPLES = 5 };
@@ -227,7 +227,6 @@ int bench_time_solve_blocks(wrc_solver *s, const wrc_contact *c, size_t n, wrc_r
         samples[calls++] = (bench_now() - t0) / (double)k;
     }
     *median = bench_quantile(samples, calls, 0.5);
-    *block = k;
     free(samples);
     return 1;
 }

@@ -38,18 +38,17 @@ int bench_time_solve(wrc_solver *s, const wrc_contact *c, size_t n, wrc_result *
 /* The clock's own cost: the median of an empty interval between two bench_now() reads
  * (30 to 40 ns on this project's KVM machine, the reads' own cost). */
 double bench_clock_cost(void);
-/* The median seconds of one wrc_solve(solver, c, n) from samples that each time `block`
+/* The median seconds of one wrc_solve(solver, c, n) from samples that each time a block of
  * consecutive calls (block chosen from 16 calls timed together, so that a sample spans
  * at least BENCH_BLOCK_S), for about `seconds`: per-call samples of a short call carry
- * the clock's cost, which is not the library's. Sets *median and *block (the block used)
- * and returns 1; returns 0 on a failed call (the solver's last error says why) or no
+ * the clock's cost, which is not the library's. Sets *median and returns 1; returns 0 on a failed call (the solver's last error says why) or no
  * memory. For latency distributions (p99.9 of a step) use bench_time_solve(), call by
  * call. */
 #define BENCH_BLOCK_S 5e-6
 /* Consecutive calls a sample needs to span BENCH_BLOCK_S, from one call's seconds. */
 size_t bench_block_size(double seconds_per_call);
 int bench_time_solve_blocks(wrc_solver *s, const wrc_contact *c, size_t n, wrc_result *r,
-                            double seconds, double *median, size_t *block);
+                            double seconds, double *median);
 
 /* A progress line on standard error while a long run measures (cases done of those
  * announced, time elapsed and left), only when standard error is a terminal: a mode

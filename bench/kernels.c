@@ -296,8 +296,7 @@ static double time_kernel(wrc_kernel kernel, wrc_precision prec, int grid, const
     }
     *name = wrc_solver_kernel(s);
     double median = -1;
-    size_t block;
-    if (!bench_time_solve_blocks(s, c, n, r, seconds, &median, &block))
+    if (!bench_time_solve_blocks(s, c, n, r, seconds, &median))
         bench_fail("kernels", "%s: %s", *name, wrc_solver_last_error(s)->message);
     wrc_solver_destroy(s);
     return median;
@@ -695,8 +694,7 @@ static int fastsim2_beside_fastsim(const bench_args *a, const wrc_contact *c, wr
         for (int round = 0; round < 3 && !rc; round++)
             for (int q = 0; q < 2 && !rc; q++) {
                 double median;
-                size_t block;
-                if (!bench_time_solve_blocks(s[q], c, ns[k], r, a->seconds, &median, &block))
+                if (!bench_time_solve_blocks(s[q], c, ns[k], r, a->seconds, &median))
                     rc = bench_fail("kernels", "%s", wrc_solver_last_error(s[q])->message);
                 else if (median < best[q])
                     best[q] = median;
