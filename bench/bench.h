@@ -41,9 +41,9 @@ double bench_clock_cost(void);
 /* The median seconds of one wrc_solve(solver, c, n) from samples that each time a block of
  * consecutive calls (block chosen from 16 calls timed together, so that a sample spans
  * at least BENCH_BLOCK_S), for about `seconds`: per-call samples of a short call carry
- * the clock's cost, which is not the library's. Sets *median and returns 1; returns 0 on a failed call (the solver's last error says why) or no
- * memory. For latency distributions (p99.9 of a step) use bench_time_solve(), call by
- * call. */
+ * the clock's cost, which is not the library's. Sets *median and returns 1; returns 0 on
+ * a failed call (the solver's last error says why) or no memory. For latency
+ * distributions (p99.9 of a step) use bench_time_solve(), call by call. */
 #define BENCH_BLOCK_S 5e-6
 /* Consecutive calls a sample needs to span BENCH_BLOCK_S, from one call's seconds. */
 size_t bench_block_size(double seconds_per_call);
