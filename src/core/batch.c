@@ -349,9 +349,16 @@ static wrc_status validate_prepare_first(const wrc_config *cfg, wrc_workspace *w
     return WRC_OK;
 }
 
+#if defined(__GNUC__)
+#define WRC_BATCH_NOINLINE __attribute__((noinline))
+#else
+#define WRC_BATCH_NOINLINE
+#endif
+
 /* A call of one contact through FASTSIM's fast kernel: checked and prepared in one step
- * (the record kept in registers), then solved, without the batch's loops. */
-static wrc_status solve_one_fast(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *c,
+ * (the record kept in registers), then solved, without the batch's loops. Out of line,
+ * so that the call reaches it before the batch's frame is set up (six registers saved). */
+static WRC_BATCH_NOINLINE wrc_status solve_one_fast(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *c,
                                  wrc_result *result, wrc_error *err)
 {
     if (!wrc__check_prepare_single(cfg, c, ws->prep, &ws->kalker)) {
@@ -367,13 +374,16 @@ static wrc_status solve_one_fast(const wrc_config *cfg, wrc_workspace *ws, const
     return WRC_OK;
 }
 
-wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
-                                   const wrc_contact *contacts, size_t n, wrc_result *results,
-                                   const wrc_cells *cells, wrc_error *err)
+/* A batch (or one contact that the fast kernel does not run): every contact checked
+ * first, then solved. */
+static WRC_BATCH_NOINLINE wrc_status validate_and_solve_batch(const wrc_config *cfg,
+                                                              wrc_workspace *ws,
+                                                              const wrc_contact *contacts,
+                                                              size_t n, wrc_result *results,
+                                                              const wrc_cells *cells,
+                                                              wrc_error *err)
 {
     wrc_rows_fn rows = fast_rows(cfg, cells);
-    if (n == 1 && rows)
-        return solve_one_fast(cfg, ws, contacts, results, err);
     const int lanes2 = fastsim2_lanes(cfg, cells);
     const size_t held = rows || lanes2 ? (n < ws->held ? n : ws->held) : 0;
     wrc_status s = validate_prepare_first(cfg, ws, contacts, n, held, err);
@@ -393,4 +403,23 @@ wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
         *err = ws->error;
     }
     return s;
+}
+
+wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
+                                   const wrc_contact *contacts, size_t n, wrc_result *results,
+                                   const wrc_cells *cells, wrc_error *err)
+{
+    /* two tail calls, so that one contact a call sets up no frame here */
+    if (n == 1 && fast_rows(cfg, cells))
+        return solve_one_fast(cfg, ws, contacts, results, err);
+    return validate_and_solve_batch(cfg, ws, contacts, n, results, cells, err);
+}
+
+wrc_status wrc__validate_and_solve_one(void *state, const wrc_config *cfg,
+                                       const wrc_contact *contact, wrc_result *result,
+                                       wrc_error *err)
+{
+    if (fast_rows(cfg, NULL))
+        return solve_one_fast(cfg, state, contact, result, err);
+    return validate_and_solve_batch(cfg, state, contact, 1, result, NULL, err);
 }

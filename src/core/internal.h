@@ -243,6 +243,11 @@ wrc_status wrc__solve_batch(const wrc_config *cfg, wrc_workspace *ws,
 wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
                                    const wrc_contact *contacts, size_t n, wrc_result *results,
                                    const wrc_cells *cells, wrc_error *err);
+/* The same for one contact and no per-cell output (wrc_backend_ops.solve_one); state is
+ * the backend's workspace. */
+wrc_status wrc__validate_and_solve_one(void *state, const wrc_config *cfg,
+                                       const wrc_contact *contact, wrc_result *result,
+                                       wrc_error *err);
 /* Marks a failed batch's outputs: every result and cell of contacts [0, n) set to NaN (the
  * slip flags to 0), so that no half-written batch passes for a solved one. */
 void wrc__spoil_batch(const wrc_config *cfg, size_t n, wrc_result *results,
@@ -395,6 +400,10 @@ typedef struct wrc_backend_ops {
     /* Optional: the whole log of the handle's program build; state NULL: the log of the
      * calling thread's last failed build (wrc_solver_build_log). */
     const char *(*build_log)(void *state);
+    /* Optional, only with caps.validates: solve for n = 1 and no per-cell output, with
+     * one contact's shorter call (wrc_solve's arguments checked already). NULL: solve. */
+    wrc_status (*solve_one)(void *state, const wrc_config *cfg, const wrc_contact *contact,
+                            wrc_result *result, wrc_error *err);
 } wrc_backend_ops;
 
 /* The backend of a kind (WRC_BACKEND_SERIAL..): NULL for AUTO or out of range; a vtable

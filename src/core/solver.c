@@ -16,6 +16,9 @@ struct wrc_solver {
     char device_option[256];
     wrc_tables *tables;
     wrc_error error;
+    /* ops->solve_one where the backend has one (and validates), else NULL */
+    wrc_status (*solve_one)(void *state, const wrc_config *cfg, const wrc_contact *contact,
+                            wrc_result *result, wrc_error *err);
 };
 
 void wrc_contact_init(wrc_contact *c)
@@ -115,6 +118,7 @@ wrc_status wrc_solver_create(const wrc_options *given, wrc_solver **out, wrc_err
         return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the handle");
     h->kind = kind;
     h->ops = ops;
+    h->solve_one = ops->caps.validates ? ops->solve_one : NULL;
     if ((s = wrc__config_from_options(&o, &ops->caps, &h->cfg, err))) {
         free(h);
         return s;
@@ -199,22 +203,42 @@ static WRC_SOLVER_NOINLINE wrc_status refused_contact(wrc_solver *h, const wrc_c
     return WRC_OK;
 }
 
-wrc_status wrc_solve(wrc_solver *h, const wrc_contact *contacts, size_t n, wrc_result *results,
-                     const wrc_cells *cells)
+/* only a failure writes h->error (wrc__fail: status, field, value, message), so a handle
+ * whose last call succeeded has it clear already */
+static int error_is_clear(const wrc_solver *h)
+{
+    return h->error.status == WRC_OK && !h->error.field[0] && !h->error.message[0];
+}
+
+/* wrc_solve but for one contact's shorter call. */
+static WRC_SOLVER_NOINLINE wrc_status solve_checked(wrc_solver *h, const wrc_contact *contacts,
+                                                    size_t n, wrc_result *results,
+                                                    const wrc_cells *cells)
 {
     if (!h)
         return WRC_NULL_POINTER;
-    /* only a failure writes h->error (wrc__fail: status, field, value, message), so a
-     * handle whose last call succeeded has it clear already */
-    if (h->error.status != WRC_OK || h->error.field[0] || h->error.message[0])
+    if (!error_is_clear(h))
         wrc__clear_error(&h->error);
     wrc_status s;
     if ((!contacts || !results || n == 0 || cells) &&
         (s = refused_arguments(h, contacts, n, results, cells)))
         return s;
+    if (n == 1 && !cells && h->solve_one)
+        return h->solve_one(h->state, &h->cfg, contacts, results, &h->error);
     if (!h->ops->caps.validates && (s = refused_contact(h, contacts, n)))
         return s;
     return h->ops->solve(h->state, &h->cfg, contacts, n, results, cells, &h->error);
+}
+
+wrc_status wrc_solve(wrc_solver *h, const wrc_contact *contacts, size_t n, wrc_result *results,
+                     const wrc_cells *cells)
+{
+    /* One contact, its arguments good and the handle's error clear: straight to the
+     * backend's solve_one (a tail call, no frame here); everything else, and every
+     * refusal, in solve_checked. */
+    if (h && n == 1 && contacts && results && !cells && h->solve_one && error_is_clear(h))
+        return h->solve_one(h->state, &h->cfg, contacts, results, &h->error);
+    return solve_checked(h, contacts, n, results, cells);
 }
 
 const wrc_error *wrc_solver_last_error(const wrc_solver *h)

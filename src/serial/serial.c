@@ -46,4 +46,5 @@ const wrc_backend_ops wrc__serial_backend = {
     .destroy = serial_destroy,
     .solve = serial_solve,
     .device = NULL,
+    .solve_one = wrc__validate_and_solve_one,
 };
