@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "prepare_lanes.h"
 #include "../theory/exact/exact.h"
 #include "../theory/fastsim2.h"
 
@@ -357,9 +358,11 @@ static wrc_status validate_prepare_first(const wrc_config *cfg, wrc_workspace *w
 
 /* A call of one contact through FASTSIM's fast kernel: checked and prepared in one step
  * (the record kept in registers), then solved, without the batch's loops. Out of line,
- * so that the call reaches it before the batch's frame is set up (six registers saved). */
-static WRC_BATCH_NOINLINE wrc_status solve_one_fast(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *c,
-                                 wrc_result *result, wrc_error *err)
+ * so that the call reaches it before the batch's frame is set up (six registers saved);
+ * on the AVX2 kernel, prepare_avx2.c's copy (one frame for the preparation and the call). */
+static WRC_BATCH_NOINLINE wrc_status solve_one_generic(const wrc_config *cfg,
+                                                      wrc_workspace *ws, const wrc_contact *c,
+                                                      wrc_result *result, wrc_error *err)
 {
     if (!wrc__check_prepare_single(cfg, c, ws->prep, &ws->kalker)) {
         wrc_status s = wrc__validate_contact_detailed(cfg, c, 0, err);
@@ -372,6 +375,16 @@ static WRC_BATCH_NOINLINE wrc_status solve_one_fast(const wrc_config *cfg, wrc_w
     else
         cfg->contacts_double(cfg, ws->prep, 1, result, ws->scratch);
     return WRC_OK;
+}
+
+static wrc_status solve_one_fast(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *c,
+                                 wrc_result *result, wrc_error *err)
+{
+#ifdef WRC_HAVE_AVX2_KERNEL
+    if (cfg->kernel == WRC_KERNEL_AVX2) /* wrc__prepare_in_lanes(), without its call */
+        return wrc__solve_one_avx2(cfg, ws, c, result, err);
+#endif
+    return solve_one_generic(cfg, ws, c, result, err);
 }
 
 /* A batch (or one contact that the fast kernel does not run): every contact checked
@@ -415,11 +428,21 @@ wrc_status wrc__validate_and_solve(const wrc_config *cfg, wrc_workspace *ws,
     return validate_and_solve_batch(cfg, ws, contacts, n, results, cells, err);
 }
 
+/* One contact that the fast kernel does not run. Apart, so that the fast one's call can be a
+ * jump (this call's seventh argument goes on the stack: a frame). */
+static WRC_BATCH_NOINLINE wrc_status solve_one_as_batch(const wrc_config *cfg,
+                                                       wrc_workspace *ws,
+                                                       const wrc_contact *contact,
+                                                       wrc_result *result, wrc_error *err)
+{
+    return validate_and_solve_batch(cfg, ws, contact, 1, result, NULL, err);
+}
+
 wrc_status wrc__validate_and_solve_one(void *state, const wrc_config *cfg,
                                        const wrc_contact *contact, wrc_result *result,
                                        wrc_error *err)
 {
     if (fast_rows(cfg, NULL))
         return solve_one_fast(cfg, state, contact, result, err);
-    return validate_and_solve_batch(cfg, state, contact, 1, result, NULL, err);
+    return solve_one_as_batch(cfg, state, contact, result, err);
 }
