@@ -357,26 +357,8 @@ static wrc_status validate_prepare_first(const wrc_config *cfg, wrc_workspace *w
 #endif
 
 /* A call of one contact through FASTSIM's fast kernel: checked and prepared in one step
- * (the record kept in registers), then solved, without the batch's loops. Out of line,
- * so that the call reaches it before the batch's frame is set up (six registers saved);
- * on the AVX2 kernel, prepare_avx2.c's copy (one frame for the preparation and the call). */
-static WRC_BATCH_NOINLINE wrc_status solve_one_generic(const wrc_config *cfg,
-                                                      wrc_workspace *ws, const wrc_contact *c,
-                                                      wrc_result *result, wrc_error *err)
-{
-    if (!wrc__check_prepare_single(cfg, c, ws->prep, &ws->kalker)) {
-        wrc_status s = wrc__validate_contact_detailed(cfg, c, 0, err);
-        if (s)
-            return s;
-        wrc__prepare(cfg, c, ws->prep, &ws->kalker); /* refused by the fast test alone */
-    }
-    if (cfg->precision == WRC_PRECISION_FLOAT)
-        cfg->contacts_float(cfg, ws->prep, 1, result, ws->scratch);
-    else
-        cfg->contacts_double(cfg, ws->prep, 1, result, ws->scratch);
-    return WRC_OK;
-}
-
+ * (the record kept in registers), then solved, without the batch's loops, in one function
+ * with one frame (prepare.c, or prepare_avx2.c's build of it on the AVX2 kernel). */
 static wrc_status solve_one_fast(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *c,
                                  wrc_result *result, wrc_error *err)
 {
@@ -384,7 +366,7 @@ static wrc_status solve_one_fast(const wrc_config *cfg, wrc_workspace *ws, const
     if (cfg->kernel == WRC_KERNEL_AVX2) /* wrc__prepare_in_lanes(), without its call */
         return wrc__solve_one_avx2(cfg, ws, c, result, err);
 #endif
-    return solve_one_generic(cfg, ws, c, result, err);
+    return wrc__solve_one_scalar(cfg, ws, c, result, err);
 }
 
 /* A batch (or one contact that the fast kernel does not run): every contact checked

@@ -114,6 +114,12 @@ int wrc__check_prepare_single(const wrc_config *cfg, const wrc_contact *c, wrc_p
     return check_prepare_one_generic(cfg, c, p, cache);
 }
 
+wrc_status wrc__solve_one_scalar(const wrc_config *cfg, wrc_workspace *ws,
+                                 const wrc_contact *c, wrc_result *result, wrc_error *err)
+{
+    return wrc__solve_one_contact(cfg, ws, c, result, err);
+}
+
 size_t wrc__first_refused_by(const wrc_config *cfg, const wrc_contact *c, size_t first,
                              size_t n)
 {

@@ -618,16 +618,7 @@ int wrc__check_prepare_one_avx2(const wrc_config *cfg, const wrc_contact *c, wrc
 wrc_status wrc__solve_one_avx2(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *c,
                                wrc_result *result, wrc_error *err)
 {
-    if (!wrc__check_prepare_one(cfg, c, ws->prep, &ws->kalker)) {
-        wrc_status s = wrc__validate_contact_detailed(cfg, c, 0, err);
-        if (s)
-            return s;
-        wrc__prepare(cfg, c, ws->prep, &ws->kalker); /* refused by the fast test alone */
-    }
-    wrc_contacts_fn kernel =
-        cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
-    kernel(cfg, ws->prep, 1, result, ws->scratch);
-    return WRC_OK;
+    return wrc__solve_one_contact(cfg, ws, c, result, err);
 }
 
 size_t wrc__check_prepare_avx2(const wrc_config *cfg, const wrc_contact *c, size_t first,

@@ -20,10 +20,9 @@ size_t wrc__check_prepare_avx2(const wrc_config *cfg, const wrc_contact *c, size
 int wrc__check_prepare_one_avx2(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
                                 wrc_kalker_cache *cache);
 
-/* A call of one contact on the AVX2 kernel (batch.c's solve_one_fast): checked and
- * prepared by wrc__check_prepare_one into ws->prep (the detailed checks, and wrc__prepare
- * where they accept it, for a contact the fast test refuses), then the kernel's one
- * contact; one function, so that the call sets up one frame for both. */
+/* prepare_scalar.h's wrc__solve_one_contact (a call of one contact: its check, preparation
+ * and kernel) built with the lanes' instruction set; wrc__solve_one_scalar (prepare.c) is
+ * the generic build's. */
 wrc_status wrc__solve_one_avx2(const wrc_config *cfg, wrc_workspace *ws, const wrc_contact *c,
                                wrc_result *result, wrc_error *err);
 

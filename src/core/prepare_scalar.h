@@ -280,4 +280,24 @@ WRC_ALWAYS_INLINE int wrc__check_prepare_one(const wrc_config *cfg, const wrc_co
     return 1;
 }
 
+/* A call of one contact through FASTSIM's fast kernel (batch.c's solve_one_fast): the fast
+ * test and the preparation into ws->prep (for a contact the test refuses, the detailed
+ * checks and, where they accept it, wrc__prepare), then the kernel's one contact; compiled
+ * into prepare.c and prepare_avx2.c, so that the call sets up one frame for both. */
+WRC_ALWAYS_INLINE wrc_status wrc__solve_one_contact(const wrc_config *cfg, wrc_workspace *ws,
+                                                    const wrc_contact *c, wrc_result *result,
+                                                    wrc_error *err)
+{
+    if (!wrc__check_prepare_one(cfg, c, ws->prep, &ws->kalker)) {
+        wrc_status s = wrc__validate_contact_detailed(cfg, c, 0, err);
+        if (s)
+            return s;
+        wrc__prepare(cfg, c, ws->prep, &ws->kalker); /* refused by the fast test alone */
+    }
+    wrc_contacts_fn kernel =
+        cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
+    kernel(cfg, ws->prep, 1, result, ws->scratch);
+    return WRC_OK;
+}
+
 #endif
