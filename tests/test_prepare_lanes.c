@@ -320,6 +320,71 @@ static void one_contact_is_checked_and_prepared_as_the_batch(void **state)
     assert_true(accepted > 0 && refused > 0);
 }
 
+/* A call of one contact through wrc_solve (its shorter call: wrc__validate_and_solve_one,
+ * then wrc__solve_one_avx2 or wrc__solve_one_scalar) on serial handles of either kernel,
+ * precision and Hertz mode: each result bit for bit the batch's of the same contacts (the
+ * batch takes the lanes or the scalar batch path, the independent truth here); a contact
+ * that the checks refuse gets the status and field of the detailed checks (validate.c)
+ * with its result untouched, and the next good call succeeds with the error cleared. */
+static void one_contact_a_call_solves_as_the_batch(void **state)
+{
+    (void)state;
+    enum { N = 48 };
+    test_rng r = {test_seed("one_contact_a_call_solves_as_the_batch", 18)};
+    int setups = 0;
+    for (int setup = 0; setup < 8; setup++) {
+        wrc_options o;
+        wrc_options_init(&o);
+        o.backend = "serial";
+        o.kernel = setup & 1 ? WRC_KERNEL_GENERIC : WRC_KERNEL_AVX2;
+        o.precision = setup & 2 ? WRC_PRECISION_FLOAT : WRC_PRECISION_DOUBLE;
+        o.hertz_mode = setup & 4 ? WRC_HERTZ_EXACT : WRC_HERTZ_TABLE;
+        wrc_solver *s;
+        if (wrc_solver_create(&o, &s, NULL) != WRC_OK)
+            continue; /* no AVX2 here: the generic setups still run */
+        setups++;
+        wrc_contact c[N];
+        wrc_result batch[N], one[N];
+        valid_batch(&r, -1, 1 + setup, N, c);
+        assert_int_equal(wrc_solve(s, c, N, batch, NULL), WRC_OK);
+        for (int k = 0; k < N; k++)
+            assert_int_equal(wrc_solve(s, &c[k], 1, &one[k], NULL), WRC_OK);
+        assert_memory_equal(batch, one, sizeof batch);
+        for (int k = 0; k < N; k++) {
+            wrc_contact bad = c[k];
+            switch (k % 6) {
+            case 0: bad.load = -1.0; break;
+            case 1: bad.poisson = NAN; break;
+            case 2: bad.friction = INFINITY; break;
+            case 3: bad.geometry.kind = (wrc_geometry_kind)7; break;
+            case 4: bad.xi = 11.0; break;
+            default: bad.young = 0.0; break;
+            }
+            wrc_error want;
+            wrc_config cfg;
+            wrc_error e;
+            assert_int_equal(wrc__config_from_options(&o, NULL, &cfg, &e), WRC_OK);
+            const wrc_status want_status = wrc__validate_contact_detailed(&cfg, &bad, 0, &want);
+            assert_int_not_equal(want_status, WRC_OK);
+            wrc_result got, untouched;
+            memset(&got, 0x5A, sizeof got);
+            untouched = got;
+            assert_int_equal(wrc_solve(s, &bad, 1, &got, NULL), want_status);
+            const wrc_error *he = wrc_solver_last_error(s);
+            assert_int_equal(he->status, want_status);
+            assert_string_equal(he->field, want.field);
+            assert_string_equal(he->message, want.message);
+            assert_memory_equal(&got, &untouched, sizeof got);
+            assert_int_equal(wrc_solve(s, &c[k], 1, &got, NULL), WRC_OK);
+            assert_int_equal(he->status, WRC_OK);
+            assert_string_equal(he->field, "");
+            assert_memory_equal(&got, &batch[k], sizeof got);
+        }
+        wrc_solver_destroy(s);
+    }
+    assert_true(setups >= 4); /* the generic ones at least */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -328,6 +393,7 @@ int main(void)
         cmocka_unit_test(lanes_follow_the_kalker_cache_through_a_block),
         cmocka_unit_test(lanes_cube_root_is_the_scalar_one),
         cmocka_unit_test(one_contact_is_checked_and_prepared_as_the_batch),
+        cmocka_unit_test(one_contact_a_call_solves_as_the_batch),
     };
     return test_run_group("prepare_lanes", tests);
 }
