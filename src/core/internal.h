@@ -330,14 +330,14 @@ int wrc__prepare_in_lanes(const wrc_config *cfg);
  * where wrc__prepare_in_lanes(). */
 size_t wrc__check_prepare(const wrc_config *cfg, const wrc_contact *c, size_t first, size_t n,
                           size_t kept, wrc_prepared *p, wrc_kalker_cache *cache);
-/* The fast test of one contact and, where it passes, its preparation into *p, kept in
- * registers between the two (prepare_scalar.h): 1, or 0 where the test refuses it (*p not
- * written). The bits of wrc__contact_checked() then wrc__prepare_many(). */
 /* A call of one contact through FASTSIM's fast kernel, the generic build's (prepare.c;
  * prepare_lanes.h's wrc__solve_one_avx2 on the AVX2 kernel): checked (a refusal in *err)
  * and prepared into ws->prep, then solved. */
 wrc_status wrc__solve_one_scalar(const wrc_config *cfg, wrc_workspace *ws,
                                  const wrc_contact *c, wrc_result *result, wrc_error *err);
+/* The fast test of one contact and, where it passes, its preparation into *p, kept in
+ * registers between the two (prepare_scalar.h): 1, or 0 where the test refuses it (*p not
+ * written). The bits of wrc__contact_checked() then wrc__prepare_many(). */
 int wrc__check_prepare_single(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
                               wrc_kalker_cache *cache);
 /* The first contact in [first, n) that the fast test refuses, or n: the lanes' test where
@@ -408,7 +408,7 @@ typedef struct wrc_backend_ops {
     /* Optional, only with caps.validates: solve for n = 1 and no per-cell output, with
      * one contact's shorter call (wrc_solve's arguments checked already). NULL: solve. */
     wrc_status (*solve_one)(void *state, const wrc_config *cfg, const wrc_contact *contact,
-                                   wrc_result *result, wrc_error *err);
+                            wrc_result *result, wrc_error *err);
 } wrc_backend_ops;
 
 /* The backend of a kind (WRC_BACKEND_SERIAL..): NULL for AUTO or out of range; a vtable
