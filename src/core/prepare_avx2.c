@@ -57,18 +57,70 @@ LANES v4 mul(v4 a, v4 b) { return _mm256_mul_pd(a, b); }
 LANES v4 dvd(v4 a, v4 b) { return _mm256_div_pd(a, b); }
 LANES v4 both(v4 a, v4 b) { return _mm256_and_pd(a, b); }
 LANES v4 pick(v4 mask, v4 yes, v4 no) { return _mm256_blendv_pd(no, yes, mask); }
-LANES v4 vabs(v4 v) { return _mm256_andnot_pd(set1(-0.0), v); }
+
+/* The lanes' constants as whole vectors in memory, so that the operations read them as
+ * operands: gcc and clang otherwise load a uniform constant by a broadcast into a register
+ * first, an instruction more (2 micro-ops on Zen 1) each time, since 16 registers do not
+ * hold them all; about 27 a group, 1.5 ns a contact. Their address reaches the code through
+ * an empty asm, so that the compiler does not know their values (it would broadcast them
+ * again). The same values, so the same bits. */
+#define V4(x) {x, x, x, x}
+#define V4I(x) {(long long)(x), (long long)(x), (long long)(x), (long long)(x)}
+typedef struct lane_constants {
+    v4 sign, half, one, two, three, ten, one_less_than_9, thirty, inf;
+    v4 load_min, load_max, young_min, young_max, shear_min, shear_max, friction_min,
+        friction_max, creepage_max, spin_max;
+    v4 radius_min, radius_max, cancellation, curvature_min, curvature_max, scale_hi3,
+        scale_lo3, semi_axis_min, semi_axis_max, two_pi, ratio_min, ratio_max, pressure_min,
+        pressure_max;
+    v4 cbrt_c[6], cbrt_2, cbrt_4, cbrt_s1, cbrt_s2, cbrt_lo, cbrt_hi;
+    v4 three_eighths, four_over_pi;
+    __m256i exponent_bias, third, mantissa, one_bits;
+} lane_constants;
+static const lane_constants lane_k = {
+    .sign = V4(-0.0), .half = V4(0.5), .one = V4(1.0), .two = V4(2.0), .three = V4(3.0),
+    .ten = V4(10.0), .one_less_than_9 = V4(8.0), .thirty = V4(30.0), .inf = V4(INFINITY),
+    .load_min = V4(WRC_LOAD_MIN), .load_max = V4(WRC_LOAD_MAX),
+    .young_min = V4(WRC_YOUNG_MIN), .young_max = V4(WRC_YOUNG_MAX),
+    .shear_min = V4(WRC_SHEAR_MIN), .shear_max = V4(WRC_SHEAR_MAX),
+    .friction_min = V4(WRC_FRICTION_MIN), .friction_max = V4(WRC_FRICTION_MAX),
+    .creepage_max = V4(WRC_CREEPAGE_MAX), .spin_max = V4(WRC_SPIN_MAX),
+    .radius_min = V4(WRC_RADIUS_MIN), .radius_max = V4(WRC_RADIUS_MAX),
+    .cancellation = V4(WRC_RADII_CANCELLATION),
+    .curvature_min = V4(WRC_CURVATURE_MIN), .curvature_max = V4(WRC_CURVATURE_MAX),
+    .scale_hi3 = V4(WRC_HERTZ_SCALE_HI3), .scale_lo3 = V4(WRC_HERTZ_SCALE_LO3),
+    .semi_axis_min = V4(WRC_SEMI_AXIS_MIN), .semi_axis_max = V4(WRC_SEMI_AXIS_MAX),
+    .two_pi = V4(2.0 * M_PI), .ratio_min = V4(WRC_KALKER_MIN_RATIO),
+    .ratio_max = V4(WRC_KALKER_MAX_RATIO), .pressure_min = V4(WRC_PRESSURE_MIN),
+    .pressure_max = V4(WRC_PRESSURE_MAX),
+    .cbrt_c = {V4(WRC_CBRT_C0), V4(WRC_CBRT_C1), V4(WRC_CBRT_C2), V4(WRC_CBRT_C3),
+               V4(WRC_CBRT_C4), V4(WRC_CBRT_C5)},
+    .cbrt_2 = V4(WRC_CBRT_2), .cbrt_4 = V4(WRC_CBRT_4), .cbrt_s1 = V4(WRC_CBRT_S1),
+    .cbrt_s2 = V4(WRC_CBRT_S2), .cbrt_lo = V4(WRC_CBRT_LO), .cbrt_hi = V4(WRC_CBRT_HI),
+    .three_eighths = V4(3.0 / 8.0), .four_over_pi = V4(4.0 / M_PI),
+    .exponent_bias = V4I(2046), .third = V4I(43691), .mantissa = V4I(0x000FFFFFFFFFFFFFll),
+    .one_bits = V4I(0x3FF0000000000000ll),
+};
+LANES const lane_constants *constants(void)
+{
+    const lane_constants *k = &lane_k;
+    __asm__("" : "+r"(k)); /* (not volatile: one such address in a function) */
+    return k;
+}
+#define K(member) (constants()->member)
+
+LANES v4 vabs(v4 v) { return _mm256_andnot_pd(K(sign), v); }
 /* x >= lo ? (x <= hi ? x : hi) : lo, a NaN x giving lo: the scalar clamps' ternaries (for
  * lo <= hi), as one maximum and one minimum rather than two comparisons and blends */
-LANES v4 clamp(v4 x, double lo, double hi)
+LANES v4 clamp(v4 x, v4 lo, v4 hi)
 {
-    return _mm256_min_pd(_mm256_max_pd(x, set1(lo)), set1(hi)); /* max(NaN, lo) is lo */
+    return _mm256_min_pd(_mm256_max_pd(x, lo), hi); /* max(NaN, lo) is lo */
 }
-LANES v4 ge(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GE_OQ); }
-LANES v4 le(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_LE_OQ); }
-LANES v4 gt(v4 a, double b) { return _mm256_cmp_pd(a, set1(b), _CMP_GT_OQ); }
-LANES v4 in(v4 v, double lo, double hi) { return both(ge(v, lo), le(v, hi)); }
-LANES v4 zero_or_in(v4 v, double lo, double hi)
+LANES v4 ge(v4 a, v4 b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
+LANES v4 le(v4 a, v4 b) { return _mm256_cmp_pd(a, b, _CMP_LE_OQ); }
+LANES v4 gt(v4 a, v4 b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+LANES v4 in(v4 v, v4 lo, v4 hi) { return both(ge(v, lo), le(v, hi)); }
+LANES v4 zero_or_in(v4 v, v4 lo, v4 hi)
 {
     return _mm256_or_pd(_mm256_cmp_pd(v, _mm256_setzero_pd(), _CMP_EQ_OQ), in(v, lo, hi));
 }
@@ -119,13 +171,14 @@ typedef struct lanes {
 /* contact_verdict's first test: the material, friction and creepages. */
 LANES v4 material_ok(const lanes *l)
 {
-    v4 ok = both(in(l->load, WRC_LOAD_MIN, WRC_LOAD_MAX),
-                 in(l->young, WRC_YOUNG_MIN, WRC_YOUNG_MAX));
-    ok = both(ok, both(ge(l->poisson, 0.0), _mm256_cmp_pd(l->poisson, set1(0.5), _CMP_LT_OQ)));
-    ok = both(ok, both(zero_or_in(l->shear, WRC_SHEAR_MIN, WRC_SHEAR_MAX),
-                       zero_or_in(l->friction, WRC_FRICTION_MIN, WRC_FRICTION_MAX)));
-    ok = both(ok, both(le(vabs(l->xi), WRC_CREEPAGE_MAX), le(vabs(l->eta), WRC_CREEPAGE_MAX)));
-    return both(ok, le(vabs(l->phi), WRC_SPIN_MAX));
+    v4 ok = both(in(l->load, K(load_min), K(load_max)),
+                 in(l->young, K(young_min), K(young_max)));
+    ok = both(ok, both(ge(l->poisson, _mm256_setzero_pd()),
+                       _mm256_cmp_pd(l->poisson, K(half), _CMP_LT_OQ)));
+    ok = both(ok, both(zero_or_in(l->shear, K(shear_min), K(shear_max)),
+                       zero_or_in(l->friction, K(friction_min), K(friction_max))));
+    ok = both(ok, both(le(vabs(l->xi), K(creepage_max)), le(vabs(l->eta), K(creepage_max))));
+    return both(ok, le(vabs(l->phi), K(spin_max)));
 }
 
 /* The half curvature 0.5 / R of prepare_scalar.h (0 for an infinite R: +-0 there, and B =
@@ -134,9 +187,9 @@ LANES v4 material_ok(const lanes *l)
 LANES v4 half_curvature(v4 r, v4 *ok)
 {
     const v4 m = vabs(r);
-    *ok = _mm256_or_pd(in(m, WRC_RADIUS_MIN, WRC_RADIUS_MAX),
-                       _mm256_cmp_pd(m, set1(INFINITY), _CMP_EQ_OQ));
-    return dvd(set1(0.5), r);
+    *ok = _mm256_or_pd(in(m, K(radius_min), K(radius_max)),
+                       _mm256_cmp_pd(m, K(inf), _CMP_EQ_OQ));
+    return dvd(K(half), r);
 }
 
 /* curvatures_in_domain's test for radii, before the curvatures' own range; r: the rolling,
@@ -145,15 +198,15 @@ LANES v4 radii_curvatures(const v4 r[3], lanes *l)
 {
     v4 wheel_ok, rail_ok;
     const v4 kw = half_curvature(r[1], &wheel_ok), krail = half_curvature(r[2], &rail_ok);
-    l->A = dvd(set1(0.5), r[0]);
+    l->A = dvd(K(half), r[0]);
     l->B = sub(krail, kw);
     /* akr > akw ? akr : akw, as max_pd is */
     const v4 larger = _mm256_max_pd(vabs(krail), vabs(kw));
     /* (a NaN B, which the scalar test refuses by isnan, fails the caller's range test) */
-    const v4 ok = both(both(in(r[0], WRC_RADIUS_MIN, WRC_RADIUS_MAX), gt(r[2], 0.0)),
+    const v4 ok = both(both(in(r[0], K(radius_min), K(radius_max)), gt(r[2], _mm256_setzero_pd())),
                        both(wheel_ok, rail_ok));
     const v4 cancels =
-        _mm256_cmp_pd(l->B, mul(set1(WRC_RADII_CANCELLATION), larger), _CMP_LT_OQ);
+        _mm256_cmp_pd(l->B, mul(K(cancellation), larger), _CMP_LT_OQ);
     return _mm256_andnot_pd(cancels, ok);
 }
 
@@ -170,16 +223,16 @@ LANES v4 hertz_verdict(const wrc_contact *const cp[4], int kind, lanes *l)
         load_members(cp, 88, g); /* rolling, wheel, rail, semi_a */
         ok = radii_curvatures(g, l);
     }
-    ok = both(ok, both(in(l->A, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX),
-                       in(l->B, WRC_CURVATURE_MIN, WRC_CURVATURE_MAX)));
+    ok = both(ok, both(in(l->A, K(curvature_min), K(curvature_max)),
+                       in(l->B, K(curvature_min), K(curvature_max))));
     const v4 sum = add(l->A, l->B);
     l->half_cos_theta = dvd(vabs(sub(l->B, l->A)), add(sum, sum)); /* (prepare_scalar.h) */
-    l->num = mul(mul(set1(3.0), l->load), sub(set1(1.0), mul(l->poisson, l->poisson)));
-    l->den = mul(mul(set1(2.0), l->young), sum);
+    l->num = mul(mul(K(three), l->load), sub(K(one), mul(l->poisson, l->poisson)));
+    l->den = mul(mul(K(two), l->young), sum);
     /* cos theta <= limit as cos theta / 2 <= limit / 2 (scaled exactly) */
-    ok = both(ok, le(l->half_cos_theta, 0.5 * wrc__cos_theta_kalker_limit));
-    ok = both(ok, _mm256_cmp_pd(l->num, mul(set1(WRC_HERTZ_SCALE_HI3), l->den), _CMP_LE_OQ));
-    return both(ok, _mm256_cmp_pd(l->num, mul(set1(WRC_HERTZ_SCALE_LO3), l->den), _CMP_GE_OQ));
+    ok = both(ok, le(l->half_cos_theta, set1(0.5 * wrc__cos_theta_kalker_limit)));
+    ok = both(ok, _mm256_cmp_pd(l->num, mul(K(scale_hi3), l->den), _CMP_LE_OQ));
+    return both(ok, _mm256_cmp_pd(l->num, mul(K(scale_lo3), l->den), _CMP_GE_OQ));
 }
 
 /* contact_verdict for given semi-axes. */
@@ -189,33 +242,33 @@ LANES v4 semi_axes_verdict(const wrc_contact *const cp[4], lanes *l)
     load_members(cp, 96, g); /* wheel, rail, semi_a, semi_b */
     l->semi_a = g[2];
     l->semi_b = g[3];
-    v4 ok = both(in(l->semi_a, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX),
-                 in(l->semi_b, WRC_SEMI_AXIS_MIN, WRC_SEMI_AXIS_MAX));
+    v4 ok = both(in(l->semi_a, K(semi_axis_min), K(semi_axis_max)),
+                 in(l->semi_b, K(semi_axis_min), K(semi_axis_max)));
     const v4 ratio = dvd(l->semi_a, l->semi_b);
-    const v4 p0 = dvd(mul(set1(3.0), l->load), mul(mul(set1(2.0 * M_PI), l->semi_a), l->semi_b));
-    ok = both(ok, in(ratio, WRC_KALKER_MIN_RATIO, WRC_KALKER_MAX_RATIO));
-    return both(ok, in(p0, WRC_PRESSURE_MIN, WRC_PRESSURE_MAX));
+    const v4 p0 = dvd(mul(K(three), l->load), mul(mul(K(two_pi), l->semi_a), l->semi_b));
+    ok = both(ok, in(ratio, K(ratio_min), K(ratio_max)));
+    return both(ok, in(p0, K(pressure_min), K(pressure_max)));
 }
 
 /* cube_root.h's guess y of cbrt(x) for x inside [WRC_CBRT_LO, WRC_CBRT_HI]. */
 LANES v4 cbrt_guess4(v4 x)
 {
     const __m256i bits = _mm256_castpd_si256(x);
-    const __m256i t = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), _mm256_set1_epi64x(2046));
+    const __m256i t = _mm256_add_epi64(_mm256_srli_epi64(bits, 52), K(exponent_bias));
     /* t / 3 as (t 43691) >> 17 and r = t - 3 q in bits 15 and 16 (cube_root.h) */
-    const __m256i product = _mm256_mul_epu32(t, _mm256_set1_epi64x(43691));
+    const __m256i product = _mm256_mul_epu32(t, K(third));
     const __m256i q = _mm256_srli_epi64(product, 17);
-    const __m256i mantissa = _mm256_and_si256(bits, _mm256_set1_epi64x(0x000FFFFFFFFFFFFFll));
-    const __m256i m_bits = _mm256_or_si256(mantissa, _mm256_set1_epi64x(0x3FF0000000000000ll));
+    const __m256i mantissa = _mm256_and_si256(bits, K(mantissa));
+    const __m256i m_bits = _mm256_or_si256(mantissa, K(one_bits));
     const v4 m = _mm256_castsi256_pd(m_bits), scale = _mm256_castsi256_pd(_mm256_slli_epi64(q, 52));
     const v4 m2 = mul(m, m); /* (cube_root.h's polynomial) */
-    const v4 p = add(add(set1(WRC_CBRT_C0), mul(set1(WRC_CBRT_C1), m)),
-                     mul(m2, add(add(set1(WRC_CBRT_C2), mul(set1(WRC_CBRT_C3), m)),
-                                 mul(m2, add(set1(WRC_CBRT_C4), mul(set1(WRC_CBRT_C5), m))))));
+    const v4 *c = K(cbrt_c);
+    const v4 p = add(add(c[0], mul(c[1], m)),
+                     mul(m2, add(add(c[2], mul(c[3], m)), mul(m2, add(c[4], mul(c[5], m))))));
     /* the blends read the sign bits only: bit 15 (r = 1) and bit 16 (r = 2) moved there */
     const v4 r1 = _mm256_castsi256_pd(_mm256_slli_epi64(product, 48));
     const v4 r2 = _mm256_castsi256_pd(_mm256_slli_epi64(product, 47));
-    const v4 root = pick(r1, set1(WRC_CBRT_2), pick(r2, set1(WRC_CBRT_4), set1(1.0)));
+    const v4 root = pick(r1, K(cbrt_2), pick(r2, K(cbrt_4), K(one)));
     return mul(p, mul(root, scale));
 }
 
@@ -223,7 +276,7 @@ LANES v4 cbrt_guess4(v4 x)
 LANES v4 cbrt_step4(v4 x, v4 inv_x, v4 y)
 {
     const v4 s = mul(sub(x, mul(mul(y, y), y)), inv_x);
-    return add(y, mul(mul(y, s), add(set1(WRC_CBRT_S1), mul(s, set1(WRC_CBRT_S2)))));
+    return add(y, mul(mul(y, s), add(K(cbrt_s1), mul(s, K(cbrt_s2)))));
 }
 
 /* The cube root of cube_root.h in each lane; libm's outside [WRC_CBRT_LO, WRC_CBRT_HI]
@@ -233,7 +286,7 @@ LANES v4 cbrt4(v4 x, v4 inv_x, int anywhere)
 {
     v4 root3 = cbrt_step4(x, inv_x, cbrt_guess4(x));
     const int inside =
-        anywhere ? _mm256_movemask_pd(both(ge(x, WRC_CBRT_LO), le(x, WRC_CBRT_HI))) : 0xF;
+        anywhere ? _mm256_movemask_pd(both(ge(x, K(cbrt_lo)), le(x, K(cbrt_hi)))) : 0xF;
     if (inside != 0xF) {
         double xs[4], out[4];
         _mm256_storeu_pd(xs, x);
@@ -255,10 +308,10 @@ void wrc__cbrt_lanes_avx2(const double x[4], const double inv_x[4], double out[4
 LANES void table_locate(v4 s, int at[4], v4 *w)
 {
     const v4 u = mul(sub(s, set1(wrc__hertz_table_start)), set1(wrc__hertz_table_inverse_step));
-    const v4 i = trunc4(clamp(u, 0.0, (double)(wrc__hertz_table_count - 2)));
+    const v4 i = trunc4(clamp(u, _mm256_setzero_pd(), set1((double)(wrc__hertz_table_count - 2))));
     /* (the scalar path's NaN w is 0: only in lanes that are not prepared, whose w is unused) */
     *w = sub(u, i);
-    lane_indices(mul(i, set1(3.0)), at); /* rows of 3: m, n, r */
+    lane_indices(mul(i, K(three)), at); /* rows of 3: m, n, r */
 }
 
 /* hertz_table.h's m and n at the row and weight table_locate() found. */
@@ -317,8 +370,8 @@ typedef struct group_state {
 /* shear_divisor() of prepare.c, G's numerator and f N, for the last pass. */
 LANES void material_of(const lanes *l, group_state *s)
 {
-    const v4 shear_given = gt(l->shear, 0.0);
-    s->h = pick(shear_given, set1(1.0), mul(set1(2.0), add(set1(1.0), l->poisson)));
+    const v4 shear_given = gt(l->shear, _mm256_setzero_pd());
+    s->h = pick(shear_given, K(one), mul(K(two), add(K(one), l->poisson)));
     s->mat.modulus = pick(shear_given, l->shear, l->young);
     s->mat.friction_load = mul(l->friction, l->load);
     s->mat.poisson = l->poisson, s->mat.xi = l->xi, s->mat.eta = l->eta, s->mat.phi = l->phi;
@@ -338,7 +391,7 @@ LANES void hertz_ellipses(group_state *s)
 {
     const v4 m = s->m, n = s->n, c0 = s->c0;
     const v4 mn = mul(m, n);
-    const v4 inverse_mnh = dvd(set1(1.0), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
+    const v4 inverse_mnh = dvd(K(one), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
     s->e.kalker_g = dvd(n, m);
     s->e.branch = pick(s->major_along_x, _mm256_cmp_pd(m, n, _CMP_GT_OQ),
                        _mm256_cmp_pd(n, m, _CMP_GT_OQ));
@@ -357,7 +410,7 @@ LANES void semi_axes_ellipses(const lanes *l, group_state *s)
     s->e.kalker_g = dvd(pick(a_le_b, a, b), pick(a_le_b, b, a)); /* wrc__kalker_g */
     s->e.branch = _mm256_cmp_pd(a, b, _CMP_GT_OQ);
     const v4 ab = mul(a, b);
-    s->e.inverse = dvd(set1(1.0), mul(ab, s->h));
+    s->e.inverse = dvd(K(one), mul(ab, s->h));
     s->e.root_ab = _mm256_sqrt_pd(ab);
 }
 
@@ -392,10 +445,10 @@ LANES void kalker_locate(const wrc_kalker_cache *cache, group_state *s)
     const ellipse_lanes *e = &s->e;
     v4 offset;
     s->kalker_new = kalker_slots(cache, s->mat.poisson, s->prepared, &offset);
-    const v4 u = sub(mul(e->kalker_g, set1(10.0)), set1(1.0));
-    const v4 row = trunc4(clamp(u, 0.0, 8.0));
-    s->kalker_w = clamp(sub(u, row), 0.0, 1.0);
-    const v4 at = add(add(offset, _mm256_and_pd(e->branch, set1(30.0))), mul(row, set1(3.0)));
+    const v4 u = sub(mul(e->kalker_g, K(ten)), K(one));
+    const v4 row = trunc4(clamp(u, _mm256_setzero_pd(), K(one_less_than_9)));
+    s->kalker_w = clamp(sub(u, row), _mm256_setzero_pd(), K(one));
+    const v4 at = add(add(offset, _mm256_and_pd(e->branch, K(thirty))), mul(row, K(three)));
     lane_indices(at, s->kalker_at);
 }
 
@@ -405,7 +458,7 @@ static void kalker_new_nu(wrc_kalker_cache *cache, const group_state *s, v4 c[3]
 {
     double nu[4], br[4], g[4], out[3][4] = {{0}};
     _mm256_storeu_pd(nu, s->mat.poisson);
-    _mm256_storeu_pd(br, _mm256_and_pd(s->e.branch, set1(1.0)));
+    _mm256_storeu_pd(br, _mm256_and_pd(s->e.branch, K(one)));
     _mm256_storeu_pd(g, s->e.kalker_g);
     for (int j = 0; j < 4; j++) {
         if (!(s->prepared >> j & 1))
@@ -446,9 +499,9 @@ LANES void flexibilities(const group_state *s, const v4 c[3], double inverse_sum
     out[0] = e->a;
     out[1] = e->b;
     out[2] = mul(mul(l->friction_load, inv_ab), set1(inverse_sum));
-    out[3] = mul(mul(mul(l->xi, set1(3.0 / 8.0)), c[0]), G_over_a);
-    out[4] = mul(mul(mul(l->eta, set1(3.0 / 8.0)), c[1]), G_over_a);
-    out[5] = mul(mul(mul(mul(mul(l->phi, set1(4.0 / M_PI)), c[2]), G_over_a), e->root_ab), inv_a);
+    out[3] = mul(mul(mul(l->xi, K(three_eighths)), c[0]), G_over_a);
+    out[4] = mul(mul(mul(l->eta, K(three_eighths)), c[1]), G_over_a);
+    out[5] = mul(mul(mul(mul(mul(l->phi, K(four_over_pi)), c[2]), G_over_a), e->root_ab), inv_a);
     out[6] = c[0];
     out[7] = c[1];
     out[8] = c[2];
@@ -533,7 +586,7 @@ LANES int first_pass(const wrc_config *cfg, const wrc_contact *c, int prepared,
             s->inverse_c0_cubed = dvd(l->den, l->num);
             s->at = cfg->hertz_mode == WRC_HERTZ_EXACT
                         ? add(l->half_cos_theta, l->half_cos_theta) /* cos theta */
-                        : _mm256_sqrt_pd(sub(set1(0.5), l->half_cos_theta));
+                        : _mm256_sqrt_pd(sub(K(half), l->half_cos_theta));
             /* the major axis lies along the direction of the smaller relative curvature */
             s->major_along_x = _mm256_cmp_pd(l->A, l->B, _CMP_LE_OQ);
         }
