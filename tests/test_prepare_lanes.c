@@ -6,6 +6,8 @@
  * test_kalker.c check against the formulas); equality is exact, so there is no bound. */
 #include "test_util.h"
 
+#include <float.h>
+
 #include "cube_root.h"
 #include "internal.h"
 
@@ -171,6 +173,50 @@ static void lanes_refuse_the_same_first_contact(void **state)
     }
 }
 
+/* The radii's range tests in lanes against the scalar path's, value by value at the edges
+ * of the ranges, for each of the three radii (the lanes test the rail's R itself where the
+ * scalar path tests |R| and R > 0: the same verdict): the same first refused contact, or
+ * none, and the same bits before it. */
+static void lanes_test_the_radii_as_the_scalar_path(void **state)
+{
+    (void)state;
+    test_rng r = {test_seed("lanes_test_the_radii_as_the_scalar_path", 19)};
+    wrc_config cfg;
+    if (!lanes_config(WRC_HERTZ_TABLE, &cfg))
+        skip();
+    const double edges[] = {0.3, -0.3, INFINITY, -INFINITY, 0.0, -0.0, NAN, -NAN,
+                            WRC_RADIUS_MIN, nextafter(WRC_RADIUS_MIN, 0.0), -WRC_RADIUS_MIN,
+                            WRC_RADIUS_MAX, nextafter(WRC_RADIUS_MAX, INFINITY),
+                            -WRC_RADIUS_MAX, DBL_MAX, -DBL_MAX, DBL_TRUE_MIN, -DBL_TRUE_MIN};
+    enum { N = 13 }; /* three groups in lanes and one contact after them */
+    static wrc_contact c[N];
+    static wrc_prepared got[N], want[N];
+    static wrc_checked g[N];
+    size_t refused = 0, accepted = 0;
+    for (int member = 0; member < 3; member++) {
+        for (size_t v = 0; v < sizeof edges / sizeof edges[0]; v++) {
+            valid_batch(&r, WRC_GEOMETRY_RADII, 2, N, c);
+            const size_t bad = (size_t)rng_uniform(&r, 0, 12); /* in a group */
+            double *radius = member == 0   ? &c[bad].geometry.rolling_radius
+                             : member == 1 ? &c[bad].geometry.wheel_radius
+                                           : &c[bad].geometry.rail_radius;
+            *radius = edges[v];
+            const size_t scalar = wrc__first_refused(c, 0, N, g, N);
+            wrc_kalker_cache lanes_cache = {0}, scalar_cache = {0};
+            assert_int_equal(wrc__check_prepare(&cfg, c, 0, N, N, got, &lanes_cache), scalar);
+            assert_int_equal(wrc__check_prepare(&cfg, c, 0, N, 0, got, &lanes_cache), scalar);
+            for (size_t k = 0; k < scalar; k++) {
+                wrc__prepare(&cfg, &c[k], &want[k], &scalar_cache);
+                assert_same_bits(&got[k], &want[k], k);
+            }
+            scalar < N ? refused++ : accepted++;
+        }
+    }
+    print_message("%zu batches refused at the same contact, %zu accepted whole\n", refused,
+                  accepted);
+    assert_true(refused > 0 && accepted > 0);
+}
+
 /* A block whose groups change the Kalker cache under the later ones: the cache full (8
  * values of nu), the first group brings a 9th, which takes the slot of the 1st; the next
  * group's nu is that 1st, whose slot the lanes found before the first group ran, and so on
@@ -325,6 +371,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(lanes_keep_the_scalar_bits),
         cmocka_unit_test(lanes_refuse_the_same_first_contact),
+        cmocka_unit_test(lanes_test_the_radii_as_the_scalar_path),
         cmocka_unit_test(lanes_follow_the_kalker_cache_through_a_block),
         cmocka_unit_test(lanes_cube_root_is_the_scalar_one),
         cmocka_unit_test(one_contact_is_checked_and_prepared_as_the_batch),

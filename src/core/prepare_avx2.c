@@ -196,17 +196,19 @@ LANES v4 half_curvature(v4 r, v4 *ok)
  * wheel and rail radii. */
 LANES v4 radii_curvatures(const v4 r[3], lanes *l)
 {
-    v4 wheel_ok, rail_ok;
-    const v4 kw = half_curvature(r[1], &wheel_ok), krail = half_curvature(r[2], &rail_ok);
+    v4 wheel_ok;
+    const v4 kw = half_curvature(r[1], &wheel_ok), krail = dvd(K(half), r[2]);
     l->A = dvd(K(half), r[0]);
     l->B = sub(krail, kw);
-    /* akr > akw ? akr : akw, as max_pd is */
-    const v4 larger = _mm256_max_pd(vabs(krail), vabs(kw));
+    /* the rail's radius positive, and in range or infinite: R itself tested, not |R| (the
+     * same verdict); and where it passes, |0.5/R| is 0.5/R */
+    const v4 rail_ok = _mm256_or_pd(in(r[2], K(radius_min), K(radius_max)),
+                                    _mm256_cmp_pd(r[2], K(inf), _CMP_EQ_OQ));
+    /* akr > akw ? akr : akw, as max_pd is (in the lanes the rail's test passes) */
+    const v4 larger = _mm256_max_pd(krail, vabs(kw));
     /* (a NaN B, which the scalar test refuses by isnan, fails the caller's range test) */
-    const v4 ok = both(both(in(r[0], K(radius_min), K(radius_max)), gt(r[2], _mm256_setzero_pd())),
-                       both(wheel_ok, rail_ok));
-    const v4 cancels =
-        _mm256_cmp_pd(l->B, mul(K(cancellation), larger), _CMP_LT_OQ);
+    const v4 ok = both(in(r[0], K(radius_min), K(radius_max)), both(wheel_ok, rail_ok));
+    const v4 cancels = _mm256_cmp_pd(l->B, mul(K(cancellation), larger), _CMP_LT_OQ);
     return _mm256_andnot_pd(cancels, ok);
 }
 
