@@ -395,11 +395,11 @@ LANES void hertz_ellipses(group_state *s)
     const v4 mn = mul(m, n);
     const v4 inverse_mnh = dvd(K(one), mul(mn, s->h)), root_mn = _mm256_sqrt_pd(mn);
     s->e.kalker_g = dvd(n, m);
-    s->e.branch = pick(s->major_along_x, _mm256_cmp_pd(m, n, _CMP_GT_OQ),
-                       _mm256_cmp_pd(n, m, _CMP_GT_OQ));
+    const v4 along_a = pick(s->major_along_x, m, n), along_b = pick(s->major_along_x, n, m);
+    s->e.branch = _mm256_cmp_pd(along_a, along_b, _CMP_GT_OQ); /* (m > n or n > m, as a's) */
     const v4 inverse_c0 = mul(mul(c0, c0), s->inverse_c0_cubed);
-    s->e.a = mul(pick(s->major_along_x, m, n), c0);
-    s->e.b = mul(pick(s->major_along_x, n, m), c0);
+    s->e.a = mul(along_a, c0);
+    s->e.b = mul(along_b, c0);
     s->e.inverse = mul(mul(inverse_mnh, inverse_c0), inverse_c0);
     s->e.root_ab = mul(root_mn, c0);
 }
