@@ -61,13 +61,13 @@ LANES v4 pick(v4 mask, v4 yes, v4 no) { return _mm256_blendv_pd(no, yes, mask); 
 /* The lanes' constants as whole vectors in memory, so that the operations read them as
  * operands: gcc and clang otherwise load a uniform constant by a broadcast into a register
  * first, an instruction more (2 micro-ops on Zen 1) each time, since 16 registers do not
- * hold them all; about 27 a group, 1.5 ns a contact. Their address reaches the code through
- * an empty asm, so that the compiler does not know their values (it would broadcast them
- * again). The same values, so the same bits. */
+ * hold them all: 27 a group of 4 contacts, 1.1 ns a contact (measured). Their address
+ * reaches the code through an empty asm, so that the compiler does not know their values
+ * (it would broadcast them again). The same values, so the same bits. */
 #define V4(x) {x, x, x, x}
 #define V4I(x) {(long long)(x), (long long)(x), (long long)(x), (long long)(x)}
 typedef struct lane_constants {
-    v4 sign, half, one, two, three, ten, one_less_than_9, thirty, inf;
+    v4 sign, half, one, two, three, ten, kalker_last_row, thirty, inf;
     v4 load_min, load_max, young_min, young_max, shear_min, shear_max, friction_min,
         friction_max, creepage_max, spin_max;
     v4 radius_min, radius_max, cancellation, curvature_min, curvature_max, scale_hi3,
@@ -79,7 +79,7 @@ typedef struct lane_constants {
 } lane_constants;
 static const lane_constants lane_k = {
     .sign = V4(-0.0), .half = V4(0.5), .one = V4(1.0), .two = V4(2.0), .three = V4(3.0),
-    .ten = V4(10.0), .one_less_than_9 = V4(8.0), .thirty = V4(30.0), .inf = V4(INFINITY),
+    .ten = V4(10.0), .kalker_last_row = V4(8.0), .thirty = V4(30.0), .inf = V4(INFINITY),
     .load_min = V4(WRC_LOAD_MIN), .load_max = V4(WRC_LOAD_MAX),
     .young_min = V4(WRC_YOUNG_MIN), .young_max = V4(WRC_YOUNG_MAX),
     .shear_min = V4(WRC_SHEAR_MIN), .shear_max = V4(WRC_SHEAR_MAX),
@@ -104,7 +104,7 @@ static const lane_constants lane_k = {
 LANES const lane_constants *constants(void)
 {
     const lane_constants *k = &lane_k;
-    __asm__("" : "+r"(k)); /* (not volatile: one such address in a function) */
+    __asm__("" : "+r"(k)); /* (not volatile: the compiler may take it once for all uses) */
     return k;
 }
 #define K(member) (constants()->member)
@@ -448,7 +448,7 @@ LANES void kalker_locate(const wrc_kalker_cache *cache, group_state *s)
     v4 offset;
     s->kalker_new = kalker_slots(cache, s->mat.poisson, s->prepared, &offset);
     const v4 u = sub(mul(e->kalker_g, K(ten)), K(one));
-    const v4 row = trunc4(clamp(u, _mm256_setzero_pd(), K(one_less_than_9)));
+    const v4 row = trunc4(clamp(u, _mm256_setzero_pd(), K(kalker_last_row)));
     s->kalker_w = clamp(sub(u, row), _mm256_setzero_pd(), K(one));
     const v4 at = add(add(offset, _mm256_and_pd(e->branch, K(thirty))), mul(row, K(three)));
     lane_indices(at, s->kalker_at);
