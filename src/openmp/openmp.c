@@ -289,10 +289,26 @@ static void contacts_chunk(void *ctx, int worker, size_t first, size_t end)
         j->failed_at[worker] = first;
 }
 
-/* The pool's chunks; the batch's failure is the lowest failing contact's. */
-static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
-                                 const wrc_contact *contacts, size_t n, wrc_result *results,
-                                 const wrc_cells *cells, wrc_error *err)
+/* wrc_solve's validation of a chunk (solver.c: the fast test, then the checks that name
+ * the field where it refuses): the first contact the checks refuse, its detail in the
+ * worker's workspace. A worker's chunks come in increasing order, so after a failure its
+ * later ones cannot hold the batch's first. */
+static void validate_chunk(void *ctx, int worker, size_t first, size_t end)
+{
+    contacts_job *j = ctx;
+    if (j->failed_at[worker] != SIZE_MAX)
+        return;
+    wrc_error *err = &j->s->per_thread[worker].error;
+    for (size_t k = first; (k = wrc__first_refused_by(j->cfg, j->contacts, k, end)) < end; k++)
+        if (wrc__validate_contact_detailed(j->cfg, &j->contacts[k], k, err)) {
+            j->failed_at[worker] = k;
+            return;
+        }
+}
+
+/* A job over n contacts, no failure yet. */
+static contacts_job *job_of(omp_state *s, const wrc_config *cfg, const wrc_contact *contacts,
+                            wrc_result *results, const wrc_cells *cells)
 {
     static _Thread_local contacts_job job; /* large; one call at a time per thread */
     job.s = s;
@@ -304,20 +320,53 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
         job.failed_at[t] = SIZE_MAX;
         s->per_thread[t].error.status = WRC_OK;
     }
-    /* small chunks balance the load, but each costs a claim and a kernel setup: about 4
-     * per thread for a large batch */
-    size_t chunk = WRC_OMP_CHUNK_CELLS / ((size_t)cfg->grid_x * (size_t)cfg->grid_y);
-    size_t share = n / (4 * (size_t)s->threads);
-    chunk = chunk > share ? chunk : share;
-    wrc__pool_run(s->pool, n, chunk > 0 ? chunk : 1, contacts_chunk, &job);
+    return &job;
+}
+
+/* The lowest failure of the job's workers into *err: its status, or WRC_OK. */
+static wrc_status job_failure(const omp_state *s, const contacts_job *j, wrc_error *err)
+{
     int worst = -1;
     for (int t = 0; t < s->threads; t++)
-        if (job.failed_at[t] != SIZE_MAX && (worst < 0 || job.failed_at[t] < job.failed_at[worst]))
+        if (j->failed_at[t] != SIZE_MAX && (worst < 0 || j->failed_at[t] < j->failed_at[worst]))
             worst = t;
     if (worst < 0)
         return WRC_OK;
     *err = s->per_thread[worst].error;
     return err->status;
+}
+
+/* Every contact checked before anything is written, as wrc_solve checks them for a
+ * backend that does not (caps.validates): by the team where the call goes to it, since
+ * on one thread the checks were 6 % of a batch's serial time, a part that could not speed
+ * up (docs/parallel.md). The first failing contact's detail, as wrc_solve's. */
+static wrc_status validate(omp_state *s, const wrc_config *cfg, const wrc_contact *contacts,
+                           size_t n, int by_team, wrc_error *err)
+{
+    contacts_job *job = job_of(s, cfg, contacts, NULL, NULL);
+    if (!by_team) {
+        validate_chunk(job, 0, 0, n);
+        return job_failure(s, job, err);
+    }
+    /* the fast test is about 11 ns a contact: chunks of at least 1.4 us for a claim */
+    size_t chunk = n / (8 * (size_t)s->threads);
+    wrc__pool_run(s->pool, n, chunk > 128 ? chunk : 128, validate_chunk, job);
+    return job_failure(s, job, err);
+}
+
+/* The pool's chunks; the batch's failure is the lowest failing contact's. */
+static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
+                                 const wrc_contact *contacts, size_t n, wrc_result *results,
+                                 const wrc_cells *cells, wrc_error *err)
+{
+    contacts_job *job = job_of(s, cfg, contacts, results, cells);
+    /* small chunks balance the load, but each costs a claim and a kernel setup: about 4
+     * per thread for a large batch */
+    size_t chunk = WRC_OMP_CHUNK_CELLS / ((size_t)cfg->grid_x * (size_t)cfg->grid_y);
+    size_t share = n / (4 * (size_t)s->threads);
+    chunk = chunk > share ? chunk : share;
+    wrc__pool_run(s->pool, n, chunk > 0 ? chunk : 1, contacts_chunk, job);
+    return job_failure(s, job, err);
 }
 
 static wrc_status omp_solve(void *state, const wrc_config *cfg, const wrc_contact *contacts,
@@ -331,17 +380,20 @@ static wrc_status omp_solve(void *state, const wrc_config *cfg, const wrc_contac
     if (adaptive && how != WRC_STRATEGY_AUTO && latency_says_inline(latency))
         how = WRC_STRATEGY_AUTO;
     const double t0 = adaptive ? omp_get_wtime() : 0;
-    wrc_status st = WRC_OK;
-    if (how == WRC_STRATEGY_ROWS)
-        solve_rows(s, cfg, contacts, n, results, cells);
-    else if (how == WRC_STRATEGY_CONTACTS && n > 1)
+    const int by_team = how == WRC_STRATEGY_CONTACTS && n > 1;
+    wrc_status st;
+    if (how != WRC_STRATEGY_ROWS && !by_team) /* the serial backend's call */
+        st = wrc__validate_and_solve(cfg, &s->per_thread[0], contacts, n, results, cells, err);
+    else if ((st = validate(s, cfg, contacts, n, by_team, err)))
+        return st; /* nothing written */
+    else if (by_team)
         st = solve_contacts(s, cfg, contacts, n, results, cells, err);
-    else if ((st = wrc__solve_batch(cfg, &s->per_thread[0], contacts, n, 0, results, cells)))
-        *err = s->per_thread[0].error;
-    if (adaptive)
+    else
+        solve_rows(s, cfg, contacts, n, results, cells);
+    if (adaptive && st == WRC_OK) /* (a refused call says nothing of the times) */
         latency_record(latency, how != WRC_STRATEGY_AUTO, cells_in_call, omp_get_wtime() - t0);
-    if (st) /* the exact theory did not converge on a contact: the batch is spoilt whole */
-        wrc__spoil_batch(cfg, n, results, cells);
+    if (st && by_team) /* the exact theory did not converge on a contact: spoilt whole */
+        wrc__spoil_batch(cfg, n, results, cells); /* (wrc__validate_and_solve spoils its own) */
     return st;
 }
 
@@ -350,7 +402,8 @@ const wrc_backend_ops wrc__openmp_backend = {
     .description = "OpenMP threads: the rows of a contact, or the contacts of a batch",
     .caps = {.precision_forced = 0, .precision = WRC_PRECISION_DOUBLE, .cells = 1,
              .theories = WRC__THEORY_FASTSIM | WRC__THEORY_FASTSIM2 | WRC__THEORY_EXACT,
-             .auto_rank = 2 /* the fastest for general use */},
+             .auto_rank = 2 /* the fastest for general use */,
+             .validates = 1 /* by the team (validate) */},
     .probe = omp_probe,
     .create = omp_create,
     .destroy = omp_destroy,
