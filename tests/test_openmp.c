@@ -114,6 +114,86 @@ static void cells_match_serial(void **state)
     wrc_solver_destroy(ref);
 }
 
+/* Past the contacts a workspace holds (1024 at 10x10: those the first phase prepares with
+ * their checks; the rest are prepared as they are solved) and with a count that is no
+ * multiple of the lanes' 4 or of the chunks: the serial backend's bits, for each strategy,
+ * both precisions, 2 and 3 threads. */
+static void large_batches_have_serial_bits(void **state)
+{
+    (void)state;
+    enum { N = 1503 };
+    wrc_contact *c = malloc(N * sizeof *c);
+    wrc_result *want = malloc(N * sizeof *want), *got = malloc(N * sizeof *got);
+    assert_non_null(c);
+    assert_non_null(want);
+    assert_non_null(got);
+    batch(c, N, test_seed(__func__, 21));
+    static const size_t sizes[] = {N, 1024, 1025, 1023, 300};
+    for (int p = 0; p < 2; p++) {
+        wrc_solver *ref = make("serial", 0, WRC_STRATEGY_AUTO, 10, (wrc_precision)p);
+        for (int t = 2; t <= 3; t++)
+            for (int st = 0; st < 3; st++) {
+                wrc_solver *s = make("openmp", t, (wrc_strategy)st, 10, (wrc_precision)p);
+                for (size_t q = 0; q < sizeof sizes / sizeof sizes[0]; q++) {
+                    assert_int_equal(wrc_solve(ref, c, sizes[q], want, NULL), WRC_OK);
+                    assert_int_equal(wrc_solve(s, c, sizes[q], got, NULL), WRC_OK);
+                    assert_memory_equal(got, want, sizes[q] * sizeof *got);
+                }
+                wrc_solver_destroy(s);
+            }
+        wrc_solver_destroy(ref);
+    }
+    free(c);
+    free(want);
+    free(got);
+}
+
+/* A batch with bad contacts, checked by the team: the serial backend's status, field and
+ * message (those of the first bad contact, wherever the chunks fall), no result written,
+ * and the next good call succeeds with the error cleared. The independent truth is the
+ * serial backend, which checks the whole batch on one thread before it solves. */
+static void refusals_are_serial_ones_with_nothing_written(void **state)
+{
+    (void)state;
+    enum { N = 1503 };
+    wrc_contact *c = malloc(N * sizeof *c), *bad = malloc(N * sizeof *bad);
+    wrc_result *got = malloc(N * sizeof *got), *untouched = malloc(N * sizeof *untouched);
+    assert_true(c && bad && got && untouched);
+    batch(c, N, test_seed(__func__, 22));
+    memset(untouched, 0xA5, N * sizeof *untouched);
+    /* the bad contacts: first, last, in the held part, past it, two at once */
+    static const size_t at[][2] = {{0, 0}, {N - 1, N - 1}, {700, 700}, {1200, 1200},
+                                   {1300, 400}, {900, 5}};
+    wrc_solver *ref = make("serial", 0, WRC_STRATEGY_AUTO, 10, WRC_PRECISION_DOUBLE);
+    for (size_t i = 0; i < sizeof at / sizeof at[0]; i++) {
+        memcpy(bad, c, N * sizeof *c);
+        bad[at[i][0]].load = -1.0;
+        bad[at[i][1]].poisson = NAN;
+        wrc_status want = wrc_solve(ref, bad, N, got, NULL);
+        assert_int_not_equal(want, WRC_OK);
+        const wrc_error *we = wrc_solver_last_error(ref);
+        for (int t = 2; t <= 3; t++)
+            for (int st = 0; st < 3; st++) {
+                wrc_solver *s = make("openmp", t, (wrc_strategy)st, 10, WRC_PRECISION_DOUBLE);
+                memset(got, 0xA5, N * sizeof *got);
+                assert_int_equal(wrc_solve(s, bad, N, got, NULL), want);
+                const wrc_error *e = wrc_solver_last_error(s);
+                assert_int_equal(e->status, we->status);
+                assert_string_equal(e->field, we->field);
+                assert_string_equal(e->message, we->message);
+                assert_memory_equal(got, untouched, N * sizeof *got);
+                assert_int_equal(wrc_solve(s, c, N, got, NULL), WRC_OK);
+                assert_int_equal(wrc_solver_last_error(s)->status, WRC_OK);
+                wrc_solver_destroy(s);
+            }
+    }
+    wrc_solver_destroy(ref);
+    free(c);
+    free(bad);
+    free(got);
+    free(untouched);
+}
+
 typedef struct worker {
     int id;
     int ok;
@@ -205,6 +285,8 @@ int main(void)
         cmocka_unit_test(same_bits_as_serial_for_every_thread_count),
         cmocka_unit_test(auto_keeps_serial_bits_call_after_call),
         cmocka_unit_test(cells_match_serial),
+        cmocka_unit_test(large_batches_have_serial_bits),
+        cmocka_unit_test(refusals_are_serial_ones_with_nothing_written),
         cmocka_unit_test(handles_on_several_threads),
         cmocka_unit_test(rows_need_the_restructured_form),
     };

@@ -38,6 +38,7 @@
  * another thread gets a team of its own on that thread's first solve. */
 #include <math.h>
 #include <omp.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -48,6 +49,7 @@
 #define WRC_OMP_ROWS_MIN_CELLS 10000 /* 100 x 100: smaller single contacts lose (bench amdahl) */
 #define WRC_OMP_INLINE_CELLS 2000   /* 20 contacts at 10 x 10: waking the team costs ~1.5 us */
 #define WRC_OMP_CHUNK_CELLS 800     /* a claim costs one atomic; 8 contacts at 10 x 10 */
+#define WRC_OMP_CHECK_CONTACTS 64   /* checks and preparation: at least 1.6 us a chunk */
 /* Backoff before auto tries a slow team again: 64 calls, times 8 after each slow try, up
  * to 8192, so that on a host whose other cores stay busy 3 of the first 3000 calls and
  * then 1 in 8192 pay a scheduler slice (at or below p99.9); reset once the team is
@@ -270,12 +272,17 @@ typedef struct contacts_job {
     const wrc_contact *contacts;
     wrc_result *results;
     const wrc_cells *cells;
+    /* contacts [0, prepared) are prepared with their checks into s->shared.prep (FASTSIM's
+     * fast kernel, as the serial backend holds them), the rest as each chunk solves them */
+    size_t prepared;
+    _Atomic int refused; /* a contact failed the checks: nothing is written */
     /* per worker: the first contact of its lowest failing chunk (SIZE_MAX: none) */
     size_t failed_at[WRC_THREADS_MAX];
 } contacts_job;
 
-/* A chunk on a worker. A failure (the exact theory's: no convergence) stays in that
- * worker's workspace, the one of its lowest failing chunk, which may come after others. */
+/* A chunk on a worker by the serial path. A failure (the exact theory's: no convergence)
+ * stays in that worker's workspace, the one of its lowest failing chunk, which may come
+ * after others. */
 static void contacts_chunk(void *ctx, int worker, size_t first, size_t end)
 {
     contacts_job *j = ctx;
@@ -289,21 +296,66 @@ static void contacts_chunk(void *ctx, int worker, size_t first, size_t end)
         j->failed_at[worker] = first;
 }
 
-/* wrc_solve's validation of a chunk (solver.c: the fast test, then the checks that name
- * the field where it refuses): the first contact the checks refuse, its detail in the
- * worker's workspace. A worker's chunks come in increasing order, so after a failure its
- * later ones cannot hold the batch's first. */
-static void validate_chunk(void *ctx, int worker, size_t first, size_t end)
+/* The fast test on [first, end), those below `kept` prepared into p with it (by the lanes
+ * or the scalar records, as the serial backend's batch): the first it refuses, or end. */
+static size_t check_prepare(const wrc_config *cfg, wrc_workspace *shared, wrc_kalker_cache *cache,
+                            const wrc_contact *c, size_t first, size_t end, size_t kept)
+{
+    if (kept <= first)
+        return wrc__first_refused_by(cfg, c, first, end);
+    if (wrc__prepare_in_lanes(cfg))
+        return wrc__check_prepare(cfg, c, first, end, kept, shared->prep, cache);
+    size_t k = wrc__first_refused(c, first, end, shared->checked, kept);
+    size_t ready = k < kept ? k : kept; /* [first, ready) passed: prepared from the records */
+    wrc__prepare_many(cfg, c + first, shared->checked + first, ready - first,
+                      shared->prep + first, cache);
+    return k;
+}
+
+/* The first phase: wrc_solve's checks of a chunk (solver.c: the fast test, then the checks
+ * that name the field where it refuses), the held contacts prepared with them. The first
+ * contact the checks refuse has its detail in the worker's workspace; a worker's chunks
+ * come in increasing order, so after a failure its later ones cannot hold the batch's
+ * first. */
+static void check_chunk(void *ctx, int worker, size_t first, size_t end)
 {
     contacts_job *j = ctx;
     if (j->failed_at[worker] != SIZE_MAX)
         return;
-    wrc_error *err = &j->s->per_thread[worker].error;
-    for (size_t k = first; (k = wrc__first_refused_by(j->cfg, j->contacts, k, end)) < end; k++)
-        if (wrc__validate_contact_detailed(j->cfg, &j->contacts[k], k, err)) {
+    wrc_workspace *ws = &j->s->per_thread[worker], *shared = &j->s->shared;
+    const size_t kept = j->prepared < end ? j->prepared : end;
+    for (size_t k = first; k < end; k++) {
+        k = check_prepare(j->cfg, shared, &ws->kalker, j->contacts, k, end, kept);
+        if (k == end)
+            break;
+        if (wrc__validate_contact_detailed(j->cfg, &j->contacts[k], k, &ws->error)) {
             j->failed_at[worker] = k;
+            atomic_store(&j->refused, 1);
             return;
         }
+        if (k < kept) /* refused by the fast test only: the scalar path (prepare.c) */
+            wrc__prepare(j->cfg, &j->contacts[k], &shared->prep[k], &ws->kalker);
+    }
+}
+
+/* The second phase, once every contact passed: the fast kernel on the prepared contacts,
+ * the serial path on the others. */
+static void solve_chunk(void *ctx, int worker, size_t first, size_t end)
+{
+    contacts_job *j = ctx;
+    if (atomic_load(&j->refused))
+        return;
+    const wrc_config *cfg = j->cfg;
+    wrc_workspace *ws = &j->s->per_thread[worker];
+    wrc_contacts_fn whole =
+        cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
+    const size_t ready = j->prepared < first ? first : j->prepared < end ? j->prepared : end;
+    for (size_t base = first; base < ready; base += ws->chunk) {
+        size_t count = ready - base < ws->chunk ? ready - base : ws->chunk;
+        whole(cfg, j->s->shared.prep + base, count, j->results + base, ws->scratch);
+    }
+    if (ready < end)
+        contacts_chunk(ctx, worker, ready, end);
 }
 
 /* A job over n contacts, no failure yet. */
@@ -316,6 +368,8 @@ static contacts_job *job_of(omp_state *s, const wrc_config *cfg, const wrc_conta
     job.contacts = contacts;
     job.results = results;
     job.cells = cells;
+    job.prepared = 0;
+    atomic_store(&job.refused, 0);
     for (int t = 0; t < s->threads; t++) {
         job.failed_at[t] = SIZE_MAX;
         s->per_thread[t].error.status = WRC_OK;
@@ -336,36 +390,45 @@ static wrc_status job_failure(const omp_state *s, const contacts_job *j, wrc_err
     return err->status;
 }
 
-/* Every contact checked before anything is written, as wrc_solve checks them for a
- * backend that does not (caps.validates): by the team where the call goes to it, since
- * on one thread the checks were 6 % of a batch's serial time, a part that could not speed
- * up (docs/parallel.md). The first failing contact's detail, as wrc_solve's. */
+/* The rows strategy's checks, on the calling thread (wrc_solve's, for a backend that does
+ * not check: caps.validates): the first failing contact's detail. */
 static wrc_status validate(omp_state *s, const wrc_config *cfg, const wrc_contact *contacts,
-                           size_t n, int by_team, wrc_error *err)
+                           size_t n, wrc_error *err)
 {
     contacts_job *job = job_of(s, cfg, contacts, NULL, NULL);
-    if (!by_team) {
-        validate_chunk(job, 0, 0, n);
-        return job_failure(s, job, err);
-    }
-    /* the fast test is about 11 ns a contact: chunks of at least 1.4 us for a claim */
-    size_t chunk = n / (8 * (size_t)s->threads);
-    wrc__pool_run(s->pool, n, chunk > 128 ? chunk : 128, validate_chunk, job);
+    check_chunk(job, 0, 0, n);
     return job_failure(s, job, err);
 }
 
-/* The pool's chunks; the batch's failure is the lowest failing contact's. */
+/* By the team: every contact checked before anything is written (the first phase), then
+ * solved (the second). On one thread the checks were 6 % of a 1024-contact batch's serial
+ * time, in a part that did not speed up; here they are shared, and the held contacts
+ * prepared with them as the serial backend does (docs/parallel.md). The batch's failure
+ * is the lowest failing contact's; *refused says whether it came from the checks. */
 static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
                                  const wrc_contact *contacts, size_t n, wrc_result *results,
-                                 const wrc_cells *cells, wrc_error *err)
+                                 const wrc_cells *cells, wrc_error *err, int *refused)
 {
     contacts_job *job = job_of(s, cfg, contacts, results, cells);
+    const int want_cells = cells && (cells->px || cells->py || cells->slip);
+    wrc_contacts_fn whole =
+        cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
+    if (cfg->theory == WRC_THEORY_FASTSIM && whole && !want_cells)
+        job->prepared = n < s->shared.held ? n : s->shared.held;
+    const size_t cells_each = (size_t)cfg->grid_x * (size_t)cfg->grid_y;
     /* small chunks balance the load, but each costs a claim and a kernel setup: about 4
      * per thread for a large batch */
-    size_t chunk = WRC_OMP_CHUNK_CELLS / ((size_t)cfg->grid_x * (size_t)cfg->grid_y);
-    size_t share = n / (4 * (size_t)s->threads);
+    size_t chunk = WRC_OMP_CHUNK_CELLS / cells_each, share = n / (4 * (size_t)s->threads);
     chunk = chunk > share ? chunk : share;
-    wrc__pool_run(s->pool, n, chunk > 0 ? chunk : 1, contacts_chunk, job);
+    /* the checks and preparation: one chunk a thread, in practice, since each chunk cost
+     * about 0.4 us more than its contacts (1024 contacts at 10x10: 18.2 us a thread in
+     * chunks of 64, 15.9 in chunks of 256); what imbalance that leaves is waited for at
+     * the phases' boundary by a thread that has its own second-phase work next */
+    size_t check = WRC_OMP_CHECK_CONTACTS, check_share = n / (2 * (size_t)s->threads);
+    check = check > check_share ? check : check_share;
+    wrc__pool_run2(s->pool, (wrc_pool_phase){n, check, check_chunk},
+                   (wrc_pool_phase){n, chunk > 0 ? chunk : 1, solve_chunk}, job);
+    *refused = atomic_load(&job->refused);
     return job_failure(s, job, err);
 }
 
@@ -381,19 +444,20 @@ static wrc_status omp_solve(void *state, const wrc_config *cfg, const wrc_contac
         how = WRC_STRATEGY_AUTO;
     const double t0 = adaptive ? omp_get_wtime() : 0;
     const int by_team = how == WRC_STRATEGY_CONTACTS && n > 1;
+    int refused = 0;
     wrc_status st;
-    if (how != WRC_STRATEGY_ROWS && !by_team) /* the serial backend's call */
+    if (by_team)
+        st = solve_contacts(s, cfg, contacts, n, results, cells, err, &refused);
+    else if (how != WRC_STRATEGY_ROWS) /* the serial backend's call */
         st = wrc__validate_and_solve(cfg, &s->per_thread[0], contacts, n, results, cells, err);
-    else if ((st = validate(s, cfg, contacts, n, by_team, err)))
-        return st; /* nothing written */
-    else if (by_team)
-        st = solve_contacts(s, cfg, contacts, n, results, cells, err);
-    else
+    else if ((st = validate(s, cfg, contacts, n, err)) == WRC_OK)
         solve_rows(s, cfg, contacts, n, results, cells);
-    if (adaptive && st == WRC_OK) /* (a refused call says nothing of the times) */
+    if (st == WRC_OK && adaptive) /* (a refused call says nothing of the times) */
         latency_record(latency, how != WRC_STRATEGY_AUTO, cells_in_call, omp_get_wtime() - t0);
-    if (st && by_team) /* the exact theory did not converge on a contact: spoilt whole */
-        wrc__spoil_batch(cfg, n, results, cells); /* (wrc__validate_and_solve spoils its own) */
+    /* the exact theory did not converge on a contact: the batch is spoilt whole (the
+     * serial backend's call spoils its own); refused, nothing was written */
+    if (st && by_team && !refused)
+        wrc__spoil_batch(cfg, n, results, cells);
     return st;
 }
 

@@ -36,10 +36,11 @@ struct wrc_pool {
     _Atomic int stop;
     _Atomic int sleepers;
     _Atomic int running; /* workers that have entered their loop */
-    /* the job, written by the caller before it publishes the word */
-    wrc_pool_fn fn;
+    /* the job, written by the caller before it publishes the word: chunks [0, count0) of
+     * phase[0], then phase[1]'s */
+    wrc_pool_phase phase[2];
+    size_t count0;
     void *ctx;
-    size_t n, chunk;
     pthread_mutex_t lock;
     pthread_cond_t wake;
     int workers, started;
@@ -64,10 +65,23 @@ static int claim(wrc_pool *p, size_t *index)
     return 0;
 }
 
+/* Until `count` chunks are done, yielding the core if it takes long (they are running). */
+static void wait_done(wrc_pool *p, size_t count)
+{
+    for (unsigned k = 0; atomic_load(&p->done) < count; k++)
+        if (k > 1000)
+            sched_yield();
+}
+
 static void run_chunk(wrc_pool *p, int worker, size_t index)
 {
-    size_t first = index * p->chunk, end = first + p->chunk < p->n ? first + p->chunk : p->n;
-    p->fn(p->ctx, worker, first, end);
+    const wrc_pool_phase *ph = &p->phase[index >= p->count0];
+    if (index >= p->count0) {
+        index -= p->count0;
+        wait_done(p, p->count0); /* the first phase's, claimed: in progress */
+    }
+    size_t first = index * ph->chunk, end = first + ph->chunk < ph->n ? first + ph->chunk : ph->n;
+    ph->fn(p->ctx, worker, first, end);
     atomic_fetch_add(&p->done, 1);
 }
 
@@ -164,19 +178,24 @@ void wrc__pool_destroy(wrc_pool *p)
     free(p);
 }
 
-void wrc__pool_run(wrc_pool *p, size_t n, size_t chunk, wrc_pool_fn fn, void *ctx)
+/* The chunks of a phase: at least `chunk` each (> 0), at most FIELD_MASK in all (4 million:
+ * a chunk grows only past that). */
+static size_t chunks_of(wrc_pool_phase *ph)
 {
-    if (n == 0)
+    size_t min_chunk = (ph->n + FIELD_MASK / 2 - 1) / (FIELD_MASK / 2);
+    ph->chunk = ph->chunk > min_chunk ? ph->chunk : min_chunk > 0 ? min_chunk : 1;
+    return (ph->n + ph->chunk - 1) / ph->chunk;
+}
+
+void wrc__pool_run2(wrc_pool *p, wrc_pool_phase first, wrc_pool_phase then, void *ctx)
+{
+    p->count0 = chunks_of(&first);
+    const size_t count = p->count0 + chunks_of(&then);
+    if (count == 0)
         return;
-    /* at most FIELD_MASK chunks: 4 million, so a chunk grows only past that */
-    size_t min_chunk = (n + FIELD_MASK - 1) / FIELD_MASK;
-    chunk = chunk > min_chunk ? chunk : min_chunk;
-    chunk = chunk > 0 ? chunk : 1;
-    const size_t count = (n + chunk - 1) / chunk;
-    p->fn = fn;
+    p->phase[0] = first;
+    p->phase[1] = then;
     p->ctx = ctx;
-    p->n = n;
-    p->chunk = chunk;
     atomic_store(&p->done, 0);
     uint64_t gen = (atomic_load(&p->word) >> GEN_SHIFT) + 1;
     atomic_store(&p->word, (gen << GEN_SHIFT) | ((uint64_t)count << FIELD_BITS));
@@ -190,8 +209,11 @@ void wrc__pool_run(wrc_pool *p, size_t n, size_t chunk, wrc_pool_fn fn, void *ct
     size_t index;
     while (claim(p, &index))
         run_chunk(p, 0, index);
-    /* the chunks others claimed are running now: wait for them, yielding the core if long */
-    for (unsigned k = 0; atomic_load(&p->done) < count; k++)
-        if (k > 1000)
-            sched_yield();
+    wait_done(p, count); /* the chunks others claimed are running now */
+}
+
+void wrc__pool_run(wrc_pool *p, size_t n, size_t chunk, wrc_pool_fn fn, void *ctx)
+{
+    wrc__pool_run2(p, (wrc_pool_phase){n, chunk > 0 ? chunk : 1, fn},
+                   (wrc_pool_phase){0, 1, fn}, ctx);
 }
