@@ -171,7 +171,13 @@ static void refusals_are_serial_ones_with_nothing_written(void **state)
         bad[at[i][1]].poisson = NAN;
         wrc_status want = wrc_solve(ref, bad, N, got, NULL);
         assert_int_not_equal(want, WRC_OK);
-        const wrc_error *we = wrc_solver_last_error(ref);
+        const wrc_error batch_error = *wrc_solver_last_error(ref), *we = &batch_error;
+        /* the bad contact alone: one contact's shorter call */
+        const size_t k = at[i][1];
+        wrc_result one_want;
+        wrc_status want_one = wrc_solve(ref, &bad[k], 1, &one_want, NULL);
+        assert_int_not_equal(want_one, WRC_OK);
+        const wrc_error one_error = *wrc_solver_last_error(ref);
         for (int t = 2; t <= 3; t++)
             for (int st = 0; st < 3; st++) {
                 wrc_solver *s = make("openmp", t, (wrc_strategy)st, 10, WRC_PRECISION_DOUBLE);
@@ -184,6 +190,12 @@ static void refusals_are_serial_ones_with_nothing_written(void **state)
                 assert_memory_equal(got, untouched, N * sizeof *got);
                 assert_int_equal(wrc_solve(s, c, N, got, NULL), WRC_OK);
                 assert_int_equal(wrc_solver_last_error(s)->status, WRC_OK);
+                wrc_result one_got;
+                memset(&one_got, 0xA5, sizeof one_got);
+                assert_int_equal(wrc_solve(s, &bad[k], 1, &one_got, NULL), want_one);
+                assert_string_equal(wrc_solver_last_error(s)->field, one_error.field);
+                assert_string_equal(wrc_solver_last_error(s)->message, one_error.message);
+                assert_memory_equal(&one_got, &untouched[0], sizeof one_got);
                 wrc_solver_destroy(s);
             }
     }

@@ -437,10 +437,12 @@ static wrc_status omp_solve(void *state, const wrc_config *cfg, const wrc_contac
 {
     omp_state *s = state;
     wrc_strategy how = choose(s, cfg, n);
-    const int adaptive = cfg->strategy == WRC_STRATEGY_AUTO && n > 0;
+    /* auto times the calls it could give the team (those its size alone keeps on the
+     * calling thread need no record: two clock reads less on a step of 4 contacts) */
+    const int adaptive = cfg->strategy == WRC_STRATEGY_AUTO && how != WRC_STRATEGY_AUTO;
     const double cells_in_call = (double)n * cfg->grid_x * cfg->grid_y;
     omp_latency *latency = adaptive ? latency_of(s, cells_in_call) : NULL;
-    if (adaptive && how != WRC_STRATEGY_AUTO && latency_says_inline(latency))
+    if (adaptive && latency_says_inline(latency))
         how = WRC_STRATEGY_AUTO;
     const double t0 = adaptive ? omp_get_wtime() : 0;
     const int by_team = how == WRC_STRATEGY_CONTACTS && n > 1;
@@ -461,6 +463,18 @@ static wrc_status omp_solve(void *state, const wrc_config *cfg, const wrc_contac
     return st;
 }
 
+/* One contact, no cells (wrc_solve's shorter call): where omp_solve would run it on the
+ * calling thread (a contact is not shared by contacts), the serial backend's one-contact
+ * path; where by rows (asked, or auto's choice for a large grid), omp_solve. */
+static wrc_status omp_solve_one(void *state, const wrc_config *cfg, const wrc_contact *contact,
+                                wrc_result *result, wrc_error *err)
+{
+    omp_state *s = state;
+    if (choose(s, cfg, 1) == WRC_STRATEGY_ROWS)
+        return omp_solve(state, cfg, contact, 1, result, NULL, err);
+    return wrc__validate_and_solve_one(&s->per_thread[0], cfg, contact, result, err);
+}
+
 const wrc_backend_ops wrc__openmp_backend = {
     .name = "openmp",
     .description = "OpenMP threads: the rows of a contact, or the contacts of a batch",
@@ -472,5 +486,6 @@ const wrc_backend_ops wrc__openmp_backend = {
     .create = omp_create,
     .destroy = omp_destroy,
     .solve = omp_solve,
+    .solve_one = omp_solve_one,
     .device = omp_device,
 };
