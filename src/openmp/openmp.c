@@ -50,6 +50,11 @@
 #define WRC_OMP_INLINE_CELLS 2000   /* 20 contacts at 10 x 10: waking the team costs ~1.5 us */
 #define WRC_OMP_CHUNK_CELLS 800     /* a claim costs one atomic; 8 contacts at 10 x 10 */
 #define WRC_OMP_CHECK_CONTACTS 64   /* checks and preparation: at least 1.6 us a chunk */
+/* The first phase's chunks over the held contacts (at most 1024, in chunks of at least
+ * WRC_OMP_CHECK_CONTACTS), and the second phase's tasks: those over the held contacts (in
+ * at least 16 contacts each) and at most 4 per thread plus one past them. */
+#define WRC_OMP_HELD_CHUNKS (1024 / WRC_OMP_CHECK_CONTACTS + 1)
+#define WRC_OMP_TASKS_MAX (1024 / 16 + 1 + 4 * WRC_THREADS_MAX + 1)
 /* Backoff before auto tries a slow team again: 64 calls, times 8 after each slow try, up
  * to 8192, so that on a host whose other cores stay busy 3 of the first 3000 calls and
  * then 1 in 8192 pay a scheduler slice (at or below p99.9); reset once the team is
@@ -274,8 +279,15 @@ typedef struct contacts_job {
     const wrc_cells *cells;
     /* contacts [0, prepared) are prepared with their checks into s->shared.prep (FASTSIM's
      * fast kernel, as the serial backend holds them), the rest as each chunk solves them */
-    size_t prepared;
+    size_t n, prepared;
     _Atomic int refused; /* a contact failed the checks: nothing is written */
+    /* the first phase's chunks of `check` contacts, and the worker that checked each */
+    size_t check;
+    int checked_by[WRC_OMP_HELD_CHUNKS];
+    /* the second phase's tasks: [0, prepared) in tasks of `near` contacts, then the rest
+     * in tasks of `far`; each taken once (taken[t]) */
+    size_t near, far, near_tasks, tasks;
+    _Atomic unsigned char taken[WRC_OMP_TASKS_MAX];
     /* per worker: the first contact of its lowest failing chunk (SIZE_MAX: none) */
     size_t failed_at[WRC_THREADS_MAX];
 } contacts_job;
@@ -320,6 +332,8 @@ static size_t check_prepare(const wrc_config *cfg, wrc_workspace *shared, wrc_ka
 static void check_chunk(void *ctx, int worker, size_t first, size_t end)
 {
     contacts_job *j = ctx;
+    if (first < j->prepared)
+        j->checked_by[first / j->check] = worker;
     if (j->failed_at[worker] != SIZE_MAX)
         return;
     wrc_workspace *ws = &j->s->per_thread[worker], *shared = &j->s->shared;
@@ -358,6 +372,39 @@ static void solve_chunk(void *ctx, int worker, size_t first, size_t end)
         contacts_chunk(ctx, worker, ready, end);
 }
 
+/* Task t's contacts [*first, *end), and the worker that prepared them (-1: none). */
+static int task_range(const contacts_job *j, size_t n, size_t t, size_t *first, size_t *end)
+{
+    if (t < j->near_tasks) {
+        *first = t * j->near;
+        *end = *first + j->near < j->prepared ? *first + j->near : j->prepared;
+        return j->checked_by[*first / j->check];
+    }
+    *first = j->prepared + (t - j->near_tasks) * j->far;
+    *end = *first + j->far < n ? *first + j->far : n;
+    return -1;
+}
+
+/* The second phase on one thread: first the tasks whose contacts it prepared (their
+ * records are in its cache: written by the other core, they cost a third more to write
+ * next call and more to read), then any left, from the end. It returns when every task
+ * is taken: the caller then waits only for tasks in progress. */
+static void solve_tasks(void *ctx, int worker, size_t first, size_t end)
+{
+    (void)first, (void)end;
+    contacts_job *j = ctx;
+    const size_t n = j->n;
+    for (int pass = 0; pass < 2; pass++)
+        for (size_t i = 0; i < j->tasks; i++) {
+            size_t t = pass ? j->tasks - 1 - i : i, a, b;
+            int by = task_range(j, n, t, &a, &b);
+            if ((pass == 0 && by != worker) || atomic_load(&j->taken[t]) ||
+                atomic_exchange(&j->taken[t], 1))
+                continue;
+            solve_chunk(ctx, worker, a, b);
+        }
+}
+
 /* A job over n contacts, no failure yet. */
 static contacts_job *job_of(omp_state *s, const wrc_config *cfg, const wrc_contact *contacts,
                             wrc_result *results, const wrc_cells *cells)
@@ -369,6 +416,7 @@ static contacts_job *job_of(omp_state *s, const wrc_config *cfg, const wrc_conta
     job.results = results;
     job.cells = cells;
     job.prepared = 0;
+    job.n = 0;
     atomic_store(&job.refused, 0);
     for (int t = 0; t < s->threads; t++) {
         job.failed_at[t] = SIZE_MAX;
@@ -415,19 +463,27 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
         cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
     if (cfg->theory == WRC_THEORY_FASTSIM && whole && !want_cells)
         job->prepared = n < s->shared.held ? n : s->shared.held;
+    job->n = n;
     const size_t cells_each = (size_t)cfg->grid_x * (size_t)cfg->grid_y;
-    /* small chunks balance the load, but each costs a claim and a kernel setup: about 4
-     * per thread for a large batch */
-    size_t chunk = WRC_OMP_CHUNK_CELLS / cells_each, share = n / (4 * (size_t)s->threads);
-    chunk = chunk > share ? chunk : share;
+    const size_t threads = (size_t)s->threads;
     /* the checks and preparation: one chunk a thread, in practice, since each chunk cost
      * about 0.4 us more than its contacts (1024 contacts at 10x10: 18.2 us a thread in
      * chunks of 64, 15.9 in chunks of 256); what imbalance that leaves is waited for at
      * the phases' boundary by a thread that has its own second-phase work next */
-    size_t check = WRC_OMP_CHECK_CONTACTS, check_share = n / (2 * (size_t)s->threads);
-    check = check > check_share ? check : check_share;
-    wrc__pool_run2(s->pool, (wrc_pool_phase){n, check, check_chunk},
-                   (wrc_pool_phase){n, chunk > 0 ? chunk : 1, solve_chunk}, job);
+    size_t check = n / (2 * threads);
+    job->check = check > WRC_OMP_CHECK_CONTACTS ? check : WRC_OMP_CHECK_CONTACTS;
+    /* the solving: small tasks balance the load at the end, but each costs a claim and a
+     * kernel setup; about 4 per thread for a large batch, 4 per first-phase chunk */
+    size_t chunk = WRC_OMP_CHUNK_CELLS / cells_each, share = n / (4 * threads);
+    job->far = chunk > share ? chunk : share > 0 ? share : 1;
+    job->near = job->check / 4 > chunk ? job->check / 4 : chunk > 0 ? chunk : 1;
+    job->near_tasks = (job->prepared + job->near - 1) / job->near;
+    job->tasks = job->near_tasks + (n - job->prepared + job->far - 1) / job->far;
+    for (size_t t = 0; t < job->tasks; t++)
+        atomic_store_explicit(&job->taken[t], 0, memory_order_relaxed);
+    /* the second phase: one task list per thread, each run by whoever claims it */
+    wrc__pool_run2(s->pool, (wrc_pool_phase){n, job->check, check_chunk},
+                   (wrc_pool_phase){threads, 1, solve_tasks}, job);
     *refused = atomic_load(&job->refused);
     return job_failure(s, job, err);
 }
