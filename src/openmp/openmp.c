@@ -52,9 +52,11 @@
 #define WRC_OMP_CHECK_CONTACTS 64   /* checks and preparation: at least 1.6 us a chunk */
 /* The first phase's chunks over the held contacts (at most 1024, in chunks of at least
  * WRC_OMP_CHECK_CONTACTS), and the second phase's tasks: those over the held contacts (in
- * at least 16 contacts each) and at most 4 per thread plus one past them. */
+ * at least 16 contacts each) and at most WRC_OMP_FAR_TASKS past them. */
 #define WRC_OMP_HELD_CHUNKS (1024 / WRC_OMP_CHECK_CONTACTS + 1)
-#define WRC_OMP_TASKS_MAX (1024 / 16 + 1 + 4 * WRC_THREADS_MAX + 1)
+#define WRC_OMP_FAR_TASKS 4096
+#define WRC_OMP_TASKS_MAX (1024 / 16 + 1 + WRC_OMP_FAR_TASKS)
+#define WRC_OMP_TASK_CELLS 25600 /* 256 contacts at 10 x 10: about 47 us */
 /* Backoff before auto tries a slow team again: 64 calls, times 8 after each slow try, up
  * to 8192, so that on a host whose other cores stay busy 3 of the first 3000 calls and
  * then 1 in 8192 pay a scheduler slice (at or below p99.9); reset once the team is
@@ -473,9 +475,16 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
     size_t check = n / (2 * threads);
     job->check = check > WRC_OMP_CHECK_CONTACTS ? check : WRC_OMP_CHECK_CONTACTS;
     /* the solving: small tasks balance the load at the end, but each costs a claim and a
-     * kernel setup; about 4 per thread for a large batch, 4 per first-phase chunk */
-    size_t chunk = WRC_OMP_CHUNK_CELLS / cells_each, share = n / (4 * threads);
-    job->far = chunk > share ? chunk : share > 0 ? share : 1;
+     * kernel setup: 4 per first-phase chunk; past the held contacts, at most a quarter of
+     * a thread's share and about WRC_OMP_TASK_CELLS (in tasks of 8192 contacts, a
+     * quarter of a thread's share of 65536, the worker ended 0.44 ms before the caller),
+     * in at most WRC_OMP_FAR_TASKS tasks */
+    const size_t chunk = WRC_OMP_CHUNK_CELLS / cells_each, share = n / (4 * threads);
+    const size_t rest = n - job->prepared, fewest = (rest + WRC_OMP_FAR_TASKS - 1) / WRC_OMP_FAR_TASKS;
+    size_t far = WRC_OMP_TASK_CELLS / cells_each;
+    far = far < share ? far : share;
+    far = far > chunk ? far : chunk;
+    job->far = far > fewest ? far : fewest > 0 ? fewest : 1;
     job->near = job->check / 4 > chunk ? job->check / 4 : chunk > 0 ? chunk : 1;
     job->near_tasks = (job->prepared + job->near - 1) / job->near;
     job->tasks = job->near_tasks + (n - job->prepared + job->far - 1) / job->far;
