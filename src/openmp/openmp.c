@@ -8,11 +8,15 @@
  *           other counts work, blocks then differ by a row and the largest sets the
  *           pace), then each contact's row forces summed in row order. Three barriers per
  *           chunk, so a batch of small contacts does not pay a barrier per contact.
- * contacts: chunks of contacts claimed one at a time by the handle's own team (pool.c:
- *           persistent workers, bounded spinning, then a condition variable), each chunk
- *           through the serial path with the claiming thread's workspace. The caller
- *           claims chunks too and never waits for a worker that has not started: on a
- *           busy host a call costs at most about the serial time, not a scheduler slice.
+ * contacts: the handle's own team (pool.c: persistent workers, bounded spinning, then a
+ *           condition variable) in two phases of chunks claimed one at a time: every
+ *           contact checked, the first 1024 prepared with their checks (as the serial
+ *           backend does), then, once all passed, solved, each thread first the
+ *           contacts it prepared (solve_contacts). The caller claims chunks too and never
+ *           waits for a worker that has not started: on a busy host a call costs at most
+ *           about the serial time, not a scheduler slice.
+ * Every strategy checks the contacts itself (caps.validates) before it writes anything;
+ * a call on the calling thread is the serial backend's call. 
  * auto:     batches of at least n_p contacts go by contacts; fewer contacts go by rows if
  *           the grid has at least WRC_OMP_ROWS_MIN_CELLS cells and 2 n_p rows; a call of
  *           fewer than WRC_OMP_INLINE_CELLS cells in all runs on the calling thread, since

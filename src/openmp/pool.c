@@ -211,9 +211,3 @@ void wrc__pool_run2(wrc_pool *p, wrc_pool_phase first, wrc_pool_phase then, void
         run_chunk(p, 0, index);
     wait_done(p, count); /* the chunks others claimed are running now */
 }
-
-void wrc__pool_run(wrc_pool *p, size_t n, size_t chunk, wrc_pool_fn fn, void *ctx)
-{
-    wrc__pool_run2(p, (wrc_pool_phase){n, chunk > 0 ? chunk : 1, fn},
-                   (wrc_pool_phase){0, 1, fn}, ctx);
-}

@@ -17,17 +17,14 @@ typedef void (*wrc_pool_fn)(void *ctx, int worker, size_t first, size_t end);
 /* A team of `threads` - 1 workers beside the caller. NULL when out of memory or threads. */
 wrc_pool *wrc__pool_create(int threads);
 void wrc__pool_destroy(wrc_pool *p);
-/* Runs fn over [0, n) in chunks of at least `chunk`, the caller taking part; returns once
- * every chunk is done. One call at a time per pool. */
-void wrc__pool_run(wrc_pool *p, size_t n, size_t chunk, wrc_pool_fn fn, void *ctx);
-
 /* One phase of a run: fn over [0, n) in chunks of `chunk`. */
 typedef struct wrc_pool_phase {
     size_t n, chunk;
     wrc_pool_fn fn;
 } wrc_pool_phase;
-/* Runs phase `first` then phase `then` in one publication: a chunk of the second starts
- * once every chunk of the first is done. The chunks are claimed in order, so when a thread
+/* Runs phase `first` then phase `then` in one publication, the caller taking part, and
+ * returns once every chunk is done (one call at a time per pool): a chunk of the second
+ * starts once every chunk of the first is done. The chunks are claimed in order, so when a thread
  * claims one of the second, every one of the first is claimed by a thread that is running:
  * it waits for work in progress, never for a worker that has not started. */
 void wrc__pool_run2(wrc_pool *p, wrc_pool_phase first, wrc_pool_phase then, void *ctx);
