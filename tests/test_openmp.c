@@ -6,11 +6,14 @@
 
 #include "test_util.h"
 
+static wrc_kernel kernel = WRC_KERNEL_AUTO; /* the kernel of the handles made */
+
 static wrc_solver *make(const char *backend, int threads, wrc_strategy strategy, int grid,
                         wrc_precision prec)
 {
     wrc_options o;
     wrc_options_init(&o);
+    o.kernel = kernel;
     o.backend = backend;
     o.threads = threads;
     o.strategy = strategy;
@@ -117,7 +120,8 @@ static void cells_match_serial(void **state)
 /* Past the contacts a workspace holds (1024 at 10x10: those the first phase prepares with
  * their checks; the rest are prepared as they are solved) and with a count that is no
  * multiple of the lanes' 4 or of the chunks: the serial backend's bits, for each strategy,
- * both precisions, 2 and 3 threads. */
+ * both precisions, 2 and 3 threads, the default kernel (AVX2's lanes where there are
+ * some) and the generic one (the scalar records). */
 static void large_batches_have_serial_bits(void **state)
 {
     (void)state;
@@ -128,14 +132,21 @@ static void large_batches_have_serial_bits(void **state)
     assert_non_null(want);
     assert_non_null(got);
     batch(c, N, test_seed(__func__, 21));
+    /* solved before each batch, so that no record of the batch's contacts is left from an
+     * earlier call (or handle: freed memory comes back) */
+    wrc_contact *other = malloc(N * sizeof *other);
+    assert_non_null(other);
+    batch(other, N, test_seed(__func__, 21) + 1);
     static const size_t sizes[] = {N, 1024, 1025, 1023, 300};
-    for (int p = 0; p < 2; p++) {
-        wrc_solver *ref = make("serial", 0, WRC_STRATEGY_AUTO, 10, (wrc_precision)p);
+    for (int p = 0; p < 4; p++) {
+        kernel = p < 2 ? WRC_KERNEL_AUTO : WRC_KERNEL_GENERIC;
+        wrc_solver *ref = make("serial", 0, WRC_STRATEGY_AUTO, 10, (wrc_precision)(p % 2));
         for (int t = 2; t <= 3; t++)
             for (int st = 0; st < 3; st++) {
-                wrc_solver *s = make("openmp", t, (wrc_strategy)st, 10, (wrc_precision)p);
+                wrc_solver *s = make("openmp", t, (wrc_strategy)st, 10, (wrc_precision)(p % 2));
                 for (size_t q = 0; q < sizeof sizes / sizeof sizes[0]; q++) {
                     assert_int_equal(wrc_solve(ref, c, sizes[q], want, NULL), WRC_OK);
+                    assert_int_equal(wrc_solve(s, other, N, got, NULL), WRC_OK);
                     assert_int_equal(wrc_solve(s, c, sizes[q], got, NULL), WRC_OK);
                     assert_memory_equal(got, want, sizes[q] * sizeof *got);
                 }
@@ -143,6 +154,8 @@ static void large_batches_have_serial_bits(void **state)
             }
         wrc_solver_destroy(ref);
     }
+    kernel = WRC_KERNEL_AUTO;
+    free(other);
     free(c);
     free(want);
     free(got);
