@@ -28,6 +28,11 @@ static void solve_round(wrc_solver *s, const char *backend)
     wrc_contact bad = contacts[0];
     bad.load = -1;
     assert_int_equal(wrc_solve(s, &bad, 1, results, NULL), WRC_INVALID_ARGUMENT);
+    /* a batch refused at its last contact (openmp: by the team's checks) */
+    const wrc_contact good = contacts[N - 1];
+    contacts[N - 1] = bad;
+    assert_int_equal(wrc_solve(s, contacts, N, results, NULL), WRC_INVALID_ARGUMENT);
+    contacts[N - 1] = good;
 }
 
 static wrc_solver *create_counted(const char *backend, int kernel, int strategy)
