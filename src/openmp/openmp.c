@@ -53,13 +53,14 @@
 #define WRC_OMP_ROWS_MIN_CELLS 10000 /* 100 x 100: smaller single contacts lose (bench amdahl) */
 #define WRC_OMP_INLINE_CELLS 2000   /* 20 contacts at 10 x 10: waking the team costs ~1.5 us */
 #define WRC_OMP_CHUNK_CELLS 800     /* a claim costs one atomic; 8 contacts at 10 x 10 */
-#define WRC_OMP_CHECK_CONTACTS 64   /* checks and preparation: at least 1.6 us a chunk */
+#define WRC_OMP_CHECK_CONTACTS 32   /* checks and preparation: at least 0.8 us a chunk */
 /* The first phase's chunks over the held contacts (at most 1024, in chunks of at least
  * WRC_OMP_CHECK_CONTACTS), and the second phase's tasks: those over the held contacts (in
- * at least 16 contacts each) and at most WRC_OMP_FAR_TASKS past them. */
+ * at least WRC_OMP_CHECK_CONTACTS / 4 contacts each, or all of them where fewer) and at
+ * most WRC_OMP_FAR_TASKS past them. */
 #define WRC_OMP_HELD_CHUNKS (1024 / WRC_OMP_CHECK_CONTACTS + 1)
 #define WRC_OMP_FAR_TASKS 4096
-#define WRC_OMP_TASKS_MAX (1024 / 16 + 1 + WRC_OMP_FAR_TASKS)
+#define WRC_OMP_TASKS_MAX (1024 / (WRC_OMP_CHECK_CONTACTS / 4) + 1 + WRC_OMP_FAR_TASKS)
 #define WRC_OMP_TASK_CELLS 25600 /* 256 contacts at 10 x 10: about 47 us */
 /* Backoff before auto tries a slow team again: 64 calls, times 8 after each slow try, up
  * to 8192, so that on a host whose other cores stay busy 3 of the first 3000 calls and
@@ -489,14 +490,24 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
     far = far < share ? far : share;
     far = far > chunk ? far : chunk;
     job->far = far > fewest ? far : fewest > 0 ? fewest : 1;
-    job->near = job->check / 4 > chunk ? job->check / 4 : chunk > 0 ? chunk : 1;
+    const size_t first_chunk = job->check < job->prepared ? job->check : job->prepared;
+    const size_t near = (first_chunk + 3) / 4; /* (4 contacts at 200 x 200: 4 tasks) */
+    job->near = near > chunk ? near : chunk > 0 ? chunk : 1;
     job->near_tasks = (job->prepared + job->near - 1) / job->near;
     job->tasks = job->near_tasks + (n - job->prepared + job->far - 1) / job->far;
     for (size_t t = 0; t < job->tasks; t++)
         atomic_store_explicit(&job->taken[t], 0, memory_order_relaxed);
-    /* the second phase: one task list per thread, each run by whoever claims it */
-    wrc__pool_run2(s->pool, (wrc_pool_phase){n, job->check, check_chunk},
-                   (wrc_pool_phase){threads, 1, solve_tasks}, job);
+    /* the second phase: one task list per thread (no more lists than tasks: a list
+     * claimed with nothing left in it is waited for all the same), each run by whoever
+     * claims it */
+    const size_t lists = job->tasks < threads ? job->tasks : threads;
+    if (lists <= 1 && n <= job->check) { /* one chunk, one task: no one to share with */
+        check_chunk(job, 0, 0, n);
+        solve_tasks(job, 0, 0, 0);
+    } else {
+        wrc__pool_run2(s->pool, (wrc_pool_phase){n, job->check, check_chunk},
+                       (wrc_pool_phase){lists, 1, solve_tasks}, job);
+    }
     *refused = atomic_load(&job->refused);
     return job_failure(s, job, err);
 }
