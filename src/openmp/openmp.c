@@ -54,13 +54,14 @@
 #define WRC_OMP_INLINE_CELLS 2000   /* 20 contacts at 10 x 10: waking the team costs ~1.5 us */
 #define WRC_OMP_CHUNK_CELLS 800     /* a claim costs one atomic; 8 contacts at 10 x 10 */
 #define WRC_OMP_CHECK_CONTACTS 32   /* checks and preparation: at least 0.8 us a chunk */
-/* The first phase's chunks over the held contacts (at most 1024, in chunks of at least
+/* The first phase's chunks over the held contacts (at most WRC_OMP_HELD, in chunks of at least
  * WRC_OMP_CHECK_CONTACTS), and the second phase's tasks: those over the held contacts (in
  * at least WRC_OMP_CHECK_CONTACTS / 4 contacts each, or all of them where fewer) and at
  * most WRC_OMP_FAR_TASKS past them. */
-#define WRC_OMP_HELD_CHUNKS (1024 / WRC_OMP_CHECK_CONTACTS + 1)
+#define WRC_OMP_HELD 1024 /* at most (batch.c's workspace holds up to 1024 too) */
+#define WRC_OMP_HELD_CHUNKS (WRC_OMP_HELD / WRC_OMP_CHECK_CONTACTS + 1)
 #define WRC_OMP_FAR_TASKS 4096
-#define WRC_OMP_TASKS_MAX (1024 / (WRC_OMP_CHECK_CONTACTS / 4) + 1 + WRC_OMP_FAR_TASKS)
+#define WRC_OMP_TASKS_MAX (WRC_OMP_HELD / (WRC_OMP_CHECK_CONTACTS / 4) + 1 + WRC_OMP_FAR_TASKS)
 #define WRC_OMP_TASK_CELLS 25600 /* 256 contacts at 10 x 10: about 47 us */
 /* Backoff before auto tries a slow team again: 64 calls, times 8 after each slow try, up
  * to 8192, so that on a host whose other cores stay busy 3 of the first 3000 calls and
@@ -468,8 +469,10 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
     const int want_cells = cells && (cells->px || cells->py || cells->slip);
     wrc_contacts_fn whole =
         cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
-    if (cfg->theory == WRC_THEORY_FASTSIM && whole && !want_cells)
-        job->prepared = n < s->shared.held ? n : s->shared.held;
+    if (cfg->theory == WRC_THEORY_FASTSIM && whole && !want_cells) {
+        size_t held = s->shared.held < WRC_OMP_HELD ? s->shared.held : WRC_OMP_HELD;
+        job->prepared = n < held ? n : held;
+    }
     job->n = n;
     const size_t cells_each = (size_t)cfg->grid_x * (size_t)cfg->grid_y;
     const size_t threads = (size_t)s->threads;
