@@ -54,8 +54,8 @@
 #define WRC_OMP_INLINE_CELLS 2000   /* 20 contacts at 10 x 10: waking the team costs ~1.5 us */
 #define WRC_OMP_CHUNK_CELLS 800     /* a claim costs one atomic; 8 contacts at 10 x 10 */
 #define WRC_OMP_CHECK_CONTACTS 32   /* checks and preparation: at least 0.8 us a chunk */
-/* The first phase's chunks over the held contacts (at most WRC_OMP_HELD, in chunks of at least
- * WRC_OMP_CHECK_CONTACTS), and the second phase's tasks: those over the held contacts (in
+/* The first phase's chunks over the held contacts (at most WRC_OMP_HELD, in chunks of at
+ * least WRC_OMP_CHECK_CONTACTS), and the second phase's tasks: those over the held ones (in
  * at least WRC_OMP_CHECK_CONTACTS / 4 contacts each, or all of them where fewer) and at
  * most WRC_OMP_FAR_TASKS past them. */
 #define WRC_OMP_HELD 1024 /* at most (batch.c's workspace holds up to 1024 too) */
@@ -318,8 +318,9 @@ static void contacts_chunk(void *ctx, int worker, size_t first, size_t end)
 
 /* The fast test on [first, end), those below `kept` prepared into p with it (by the lanes
  * or the scalar records, as the serial backend's batch): the first it refuses, or end. */
-static size_t check_prepare(const wrc_config *cfg, wrc_workspace *shared, wrc_kalker_cache *cache,
-                            const wrc_contact *c, size_t first, size_t end, size_t kept)
+static size_t check_prepare(const wrc_config *cfg, wrc_workspace *shared,
+                            wrc_kalker_cache *cache, const wrc_contact *c, size_t first,
+                            size_t end, size_t kept)
 {
     if (kept <= first)
         return wrc__first_refused_by(cfg, c, first, end);
@@ -488,7 +489,8 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
      * quarter of a thread's share of 65536, the worker ended 0.44 ms before the caller),
      * in at most WRC_OMP_FAR_TASKS tasks */
     const size_t chunk = WRC_OMP_CHUNK_CELLS / cells_each, share = n / (4 * threads);
-    const size_t rest = n - job->prepared, fewest = (rest + WRC_OMP_FAR_TASKS - 1) / WRC_OMP_FAR_TASKS;
+    const size_t rest = n - job->prepared;
+    const size_t fewest = (rest + WRC_OMP_FAR_TASKS - 1) / WRC_OMP_FAR_TASKS;
     size_t far = WRC_OMP_TASK_CELLS / cells_each;
     far = far < share ? far : share;
     far = far > chunk ? far : chunk;
