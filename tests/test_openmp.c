@@ -6,11 +6,14 @@
 
 #include "test_util.h"
 
+static wrc_kernel kernel = WRC_KERNEL_AUTO; /* the kernel of the handles made */
+
 static wrc_solver *make(const char *backend, int threads, wrc_strategy strategy, int grid,
                         wrc_precision prec)
 {
     wrc_options o;
     wrc_options_init(&o);
+    o.kernel = kernel;
     o.backend = backend;
     o.threads = threads;
     o.strategy = strategy;
@@ -114,6 +117,108 @@ static void cells_match_serial(void **state)
     wrc_solver_destroy(ref);
 }
 
+/* Past the contacts a workspace holds (1024 at 10x10: those the first phase prepares with
+ * their checks; the rest are prepared as they are solved) and with a count that is no
+ * multiple of the lanes' 4 or of the chunks: the serial backend's bits, for each strategy,
+ * both precisions, 2 and 3 threads, the default kernel (AVX2's lanes where there are
+ * some) and the generic one (the scalar records). */
+static void large_batches_have_serial_bits(void **state)
+{
+    (void)state;
+    enum { N = 1503 };
+    wrc_contact *c = malloc(N * sizeof *c);
+    wrc_result *want = malloc(N * sizeof *want), *got = malloc(N * sizeof *got);
+    assert_non_null(c);
+    assert_non_null(want);
+    assert_non_null(got);
+    batch(c, N, test_seed(__func__, 21));
+    /* solved before each batch, so that no record of the batch's contacts is left from an
+     * earlier call (or handle: freed memory comes back) */
+    wrc_contact *other = malloc(N * sizeof *other);
+    assert_non_null(other);
+    batch(other, N, test_seed(__func__, 21) + 1);
+    static const size_t sizes[] = {N, 1024, 1025, 1023, 300};
+    for (int p = 0; p < 4; p++) {
+        kernel = p < 2 ? WRC_KERNEL_AUTO : WRC_KERNEL_GENERIC;
+        wrc_solver *ref = make("serial", 0, WRC_STRATEGY_AUTO, 10, (wrc_precision)(p % 2));
+        for (int t = 2; t <= 3; t++)
+            for (int st = 0; st < 3; st++) {
+                wrc_solver *s = make("openmp", t, (wrc_strategy)st, 10, (wrc_precision)(p % 2));
+                for (size_t q = 0; q < sizeof sizes / sizeof sizes[0]; q++) {
+                    assert_int_equal(wrc_solve(ref, c, sizes[q], want, NULL), WRC_OK);
+                    assert_int_equal(wrc_solve(s, other, N, got, NULL), WRC_OK);
+                    assert_int_equal(wrc_solve(s, c, sizes[q], got, NULL), WRC_OK);
+                    assert_memory_equal(got, want, sizes[q] * sizeof *got);
+                }
+                wrc_solver_destroy(s);
+            }
+        wrc_solver_destroy(ref);
+    }
+    kernel = WRC_KERNEL_AUTO;
+    free(other);
+    free(c);
+    free(want);
+    free(got);
+}
+
+/* A batch with bad contacts, checked by the team: the serial backend's status, field and
+ * message (those of the first bad contact, wherever the chunks fall), no result written,
+ * and the next good call succeeds with the error cleared. The independent truth is the
+ * serial backend, which checks the whole batch on one thread before it solves. */
+static void refusals_are_serial_ones_with_nothing_written(void **state)
+{
+    (void)state;
+    enum { N = 1503 };
+    wrc_contact *c = malloc(N * sizeof *c), *bad = malloc(N * sizeof *bad);
+    wrc_result *got = malloc(N * sizeof *got), *untouched = malloc(N * sizeof *untouched);
+    assert_true(c && bad && got && untouched);
+    batch(c, N, test_seed(__func__, 22));
+    memset(untouched, 0xA5, N * sizeof *untouched);
+    /* the bad contacts: first, last, in the held part, past it, two at once */
+    static const size_t at[][2] = {{0, 0}, {N - 1, N - 1}, {700, 700}, {1200, 1200},
+                                   {1300, 400}, {900, 5}};
+    wrc_solver *ref = make("serial", 0, WRC_STRATEGY_AUTO, 10, WRC_PRECISION_DOUBLE);
+    for (size_t i = 0; i < sizeof at / sizeof at[0]; i++) {
+        memcpy(bad, c, N * sizeof *c);
+        bad[at[i][0]].load = -1.0;
+        bad[at[i][1]].poisson = NAN;
+        wrc_status want = wrc_solve(ref, bad, N, got, NULL);
+        assert_int_not_equal(want, WRC_OK);
+        const wrc_error batch_error = *wrc_solver_last_error(ref), *we = &batch_error;
+        /* the bad contact alone: one contact's shorter call */
+        const size_t k = at[i][1];
+        wrc_result one_want;
+        wrc_status want_one = wrc_solve(ref, &bad[k], 1, &one_want, NULL);
+        assert_int_not_equal(want_one, WRC_OK);
+        const wrc_error one_error = *wrc_solver_last_error(ref);
+        for (int t = 2; t <= 3; t++)
+            for (int st = 0; st < 3; st++) {
+                wrc_solver *s = make("openmp", t, (wrc_strategy)st, 10, WRC_PRECISION_DOUBLE);
+                memset(got, 0xA5, N * sizeof *got);
+                assert_int_equal(wrc_solve(s, bad, N, got, NULL), want);
+                const wrc_error *e = wrc_solver_last_error(s);
+                assert_int_equal(e->status, we->status);
+                assert_string_equal(e->field, we->field);
+                assert_string_equal(e->message, we->message);
+                assert_memory_equal(got, untouched, N * sizeof *got);
+                assert_int_equal(wrc_solve(s, c, N, got, NULL), WRC_OK);
+                assert_int_equal(wrc_solver_last_error(s)->status, WRC_OK);
+                wrc_result one_got;
+                memset(&one_got, 0xA5, sizeof one_got);
+                assert_int_equal(wrc_solve(s, &bad[k], 1, &one_got, NULL), want_one);
+                assert_string_equal(wrc_solver_last_error(s)->field, one_error.field);
+                assert_string_equal(wrc_solver_last_error(s)->message, one_error.message);
+                assert_memory_equal(&one_got, &untouched[0], sizeof one_got);
+                wrc_solver_destroy(s);
+            }
+    }
+    wrc_solver_destroy(ref);
+    free(c);
+    free(bad);
+    free(got);
+    free(untouched);
+}
+
 typedef struct worker {
     int id;
     int ok;
@@ -205,6 +310,8 @@ int main(void)
         cmocka_unit_test(same_bits_as_serial_for_every_thread_count),
         cmocka_unit_test(auto_keeps_serial_bits_call_after_call),
         cmocka_unit_test(cells_match_serial),
+        cmocka_unit_test(large_batches_have_serial_bits),
+        cmocka_unit_test(refusals_are_serial_ones_with_nothing_written),
         cmocka_unit_test(handles_on_several_threads),
         cmocka_unit_test(rows_need_the_restructured_form),
     };

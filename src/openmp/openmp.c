@@ -8,11 +8,15 @@
  *           other counts work, blocks then differ by a row and the largest sets the
  *           pace), then each contact's row forces summed in row order. Three barriers per
  *           chunk, so a batch of small contacts does not pay a barrier per contact.
- * contacts: chunks of contacts claimed one at a time by the handle's own team (pool.c:
- *           persistent workers, bounded spinning, then a condition variable), each chunk
- *           through the serial path with the claiming thread's workspace. The caller
- *           claims chunks too and never waits for a worker that has not started: on a
- *           busy host a call costs at most about the serial time, not a scheduler slice.
+ * contacts: the handle's own team (pool.c: persistent workers, bounded spinning, then a
+ *           condition variable) in two phases of chunks claimed one at a time: every
+ *           contact checked, the first 1024 prepared with their checks (as the serial
+ *           backend does), then, once all passed, solved, each thread first the
+ *           contacts it prepared (solve_contacts). The caller claims chunks too and never
+ *           waits for a worker that has not started: on a busy host a call costs at most
+ *           about the serial time, not a scheduler slice.
+ * Every strategy checks the contacts itself (caps.validates) before it writes anything;
+ * a call on the calling thread is the serial backend's call. 
  * auto:     batches of at least n_p contacts go by contacts; fewer contacts go by rows if
  *           the grid has at least WRC_OMP_ROWS_MIN_CELLS cells and 2 n_p rows; a call of
  *           fewer than WRC_OMP_INLINE_CELLS cells in all runs on the calling thread, since
@@ -38,6 +42,7 @@
  * another thread gets a team of its own on that thread's first solve. */
 #include <math.h>
 #include <omp.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -48,6 +53,16 @@
 #define WRC_OMP_ROWS_MIN_CELLS 10000 /* 100 x 100: smaller single contacts lose (bench amdahl) */
 #define WRC_OMP_INLINE_CELLS 2000   /* 20 contacts at 10 x 10: waking the team costs ~1.5 us */
 #define WRC_OMP_CHUNK_CELLS 800     /* a claim costs one atomic; 8 contacts at 10 x 10 */
+#define WRC_OMP_CHECK_CONTACTS 32   /* checks and preparation: at least 0.8 us a chunk */
+/* The first phase's chunks over the held contacts (at most WRC_OMP_HELD, in chunks of at
+ * least WRC_OMP_CHECK_CONTACTS), and the second phase's tasks: those over the held ones (in
+ * at least WRC_OMP_CHECK_CONTACTS / 4 contacts each, or all of them where fewer) and at
+ * most WRC_OMP_FAR_TASKS past them. */
+#define WRC_OMP_HELD 1024 /* at most (batch.c's workspace holds up to 1024 too) */
+#define WRC_OMP_HELD_CHUNKS (WRC_OMP_HELD / WRC_OMP_CHECK_CONTACTS + 1)
+#define WRC_OMP_FAR_TASKS 4096
+#define WRC_OMP_TASKS_MAX (WRC_OMP_HELD / (WRC_OMP_CHECK_CONTACTS / 4) + 1 + WRC_OMP_FAR_TASKS)
+#define WRC_OMP_TASK_CELLS 25600 /* 256 contacts at 10 x 10: about 47 us */
 /* Backoff before auto tries a slow team again: 64 calls, times 8 after each slow try, up
  * to 8192, so that on a host whose other cores stay busy 3 of the first 3000 calls and
  * then 1 in 8192 pay a scheduler slice (at or below p99.9); reset once the team is
@@ -270,12 +285,24 @@ typedef struct contacts_job {
     const wrc_contact *contacts;
     wrc_result *results;
     const wrc_cells *cells;
+    /* contacts [0, prepared) are prepared with their checks into s->shared.prep (FASTSIM's
+     * fast kernel, as the serial backend holds them), the rest as each chunk solves them */
+    size_t n, prepared;
+    _Atomic int refused; /* a contact failed the checks: nothing is written */
+    /* the first phase's chunks of `check` contacts, and the worker that checked each */
+    size_t check;
+    int checked_by[WRC_OMP_HELD_CHUNKS];
+    /* the second phase's tasks: [0, prepared) in tasks of `near` contacts, then the rest
+     * in tasks of `far`; each taken once (taken[t]) */
+    size_t near, far, near_tasks, tasks;
+    _Atomic unsigned char taken[WRC_OMP_TASKS_MAX];
     /* per worker: the first contact of its lowest failing chunk (SIZE_MAX: none) */
     size_t failed_at[WRC_THREADS_MAX];
 } contacts_job;
 
-/* A chunk on a worker. A failure (the exact theory's: no convergence) stays in that
- * worker's workspace, the one of its lowest failing chunk, which may come after others. */
+/* A chunk on a worker by the serial path. A failure (the exact theory's: no convergence)
+ * stays in that worker's workspace, the one of its lowest failing chunk, which may come
+ * after others. */
 static void contacts_chunk(void *ctx, int worker, size_t first, size_t end)
 {
     contacts_job *j = ctx;
@@ -289,10 +316,107 @@ static void contacts_chunk(void *ctx, int worker, size_t first, size_t end)
         j->failed_at[worker] = first;
 }
 
-/* The pool's chunks; the batch's failure is the lowest failing contact's. */
-static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
-                                 const wrc_contact *contacts, size_t n, wrc_result *results,
-                                 const wrc_cells *cells, wrc_error *err)
+/* The fast test on [first, end), those below `kept` prepared into p with it (by the lanes
+ * or the scalar records, as the serial backend's batch): the first it refuses, or end. */
+static size_t check_prepare(const wrc_config *cfg, wrc_workspace *shared,
+                            wrc_kalker_cache *cache, const wrc_contact *c, size_t first,
+                            size_t end, size_t kept)
+{
+    if (kept <= first)
+        return wrc__first_refused_by(cfg, c, first, end);
+    if (wrc__prepare_in_lanes(cfg))
+        return wrc__check_prepare(cfg, c, first, end, kept, shared->prep, cache);
+    size_t k = wrc__first_refused(c, first, end, shared->checked, kept);
+    size_t ready = k < kept ? k : kept; /* [first, ready) passed: prepared from the records */
+    wrc__prepare_many(cfg, c + first, shared->checked + first, ready - first,
+                      shared->prep + first, cache);
+    return k;
+}
+
+/* The first phase: wrc_solve's checks of a chunk (solver.c: the fast test, then the checks
+ * that name the field where it refuses), the held contacts prepared with them. The first
+ * contact the checks refuse has its detail in the worker's workspace; a worker's chunks
+ * come in increasing order, so after a failure its later ones cannot hold the batch's
+ * first. */
+static void check_chunk(void *ctx, int worker, size_t first, size_t end)
+{
+    contacts_job *j = ctx;
+    if (first < j->prepared)
+        j->checked_by[first / j->check] = worker;
+    if (j->failed_at[worker] != SIZE_MAX)
+        return;
+    wrc_workspace *ws = &j->s->per_thread[worker], *shared = &j->s->shared;
+    const size_t kept = j->prepared < end ? j->prepared : end;
+    for (size_t k = first; k < end; k++) {
+        k = check_prepare(j->cfg, shared, &ws->kalker, j->contacts, k, end, kept);
+        if (k == end)
+            break;
+        if (wrc__validate_contact_detailed(j->cfg, &j->contacts[k], k, &ws->error)) {
+            j->failed_at[worker] = k;
+            atomic_store(&j->refused, 1);
+            return;
+        }
+        if (k < kept) /* refused by the fast test only: the scalar path (prepare.c) */
+            wrc__prepare(j->cfg, &j->contacts[k], &shared->prep[k], &ws->kalker);
+    }
+}
+
+/* The second phase, once every contact passed: the fast kernel on the prepared contacts,
+ * the serial path on the others. */
+static void solve_chunk(void *ctx, int worker, size_t first, size_t end)
+{
+    contacts_job *j = ctx;
+    if (atomic_load(&j->refused))
+        return;
+    const wrc_config *cfg = j->cfg;
+    wrc_workspace *ws = &j->s->per_thread[worker];
+    wrc_contacts_fn whole =
+        cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
+    const size_t ready = j->prepared < first ? first : j->prepared < end ? j->prepared : end;
+    for (size_t base = first; base < ready; base += ws->chunk) {
+        size_t count = ready - base < ws->chunk ? ready - base : ws->chunk;
+        whole(cfg, j->s->shared.prep + base, count, j->results + base, ws->scratch);
+    }
+    if (ready < end)
+        contacts_chunk(ctx, worker, ready, end);
+}
+
+/* Task t's contacts [*first, *end), and the worker that prepared them (-1: none). */
+static int task_range(const contacts_job *j, size_t n, size_t t, size_t *first, size_t *end)
+{
+    if (t < j->near_tasks) {
+        *first = t * j->near;
+        *end = *first + j->near < j->prepared ? *first + j->near : j->prepared;
+        return j->checked_by[*first / j->check];
+    }
+    *first = j->prepared + (t - j->near_tasks) * j->far;
+    *end = *first + j->far < n ? *first + j->far : n;
+    return -1;
+}
+
+/* The second phase on one thread: first the tasks whose contacts it prepared (their
+ * records are in its cache: written by the other core, they cost a third more to write
+ * next call and more to read), then any left, from the end. It returns when every task
+ * is taken: the caller then waits only for tasks in progress. */
+static void solve_tasks(void *ctx, int worker, size_t first, size_t end)
+{
+    (void)first, (void)end;
+    contacts_job *j = ctx;
+    const size_t n = j->n;
+    for (int pass = 0; pass < 2; pass++)
+        for (size_t i = 0; i < j->tasks; i++) {
+            size_t t = pass ? j->tasks - 1 - i : i, a, b;
+            int by = task_range(j, n, t, &a, &b);
+            if ((pass == 0 && by != worker) || atomic_load(&j->taken[t]) ||
+                atomic_exchange(&j->taken[t], 1))
+                continue;
+            solve_chunk(ctx, worker, a, b);
+        }
+}
+
+/* A job over n contacts, no failure yet. */
+static contacts_job *job_of(omp_state *s, const wrc_config *cfg, const wrc_contact *contacts,
+                            wrc_result *results, const wrc_cells *cells)
 {
     static _Thread_local contacts_job job; /* large; one call at a time per thread */
     job.s = s;
@@ -300,19 +424,22 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
     job.contacts = contacts;
     job.results = results;
     job.cells = cells;
+    job.prepared = 0;
+    job.n = 0;
+    atomic_store(&job.refused, 0);
     for (int t = 0; t < s->threads; t++) {
         job.failed_at[t] = SIZE_MAX;
         s->per_thread[t].error.status = WRC_OK;
     }
-    /* small chunks balance the load, but each costs a claim and a kernel setup: about 4
-     * per thread for a large batch */
-    size_t chunk = WRC_OMP_CHUNK_CELLS / ((size_t)cfg->grid_x * (size_t)cfg->grid_y);
-    size_t share = n / (4 * (size_t)s->threads);
-    chunk = chunk > share ? chunk : share;
-    wrc__pool_run(s->pool, n, chunk > 0 ? chunk : 1, contacts_chunk, &job);
+    return &job;
+}
+
+/* The lowest failure of the job's workers into *err: its status, or WRC_OK. */
+static wrc_status job_failure(const omp_state *s, const contacts_job *j, wrc_error *err)
+{
     int worst = -1;
     for (int t = 0; t < s->threads; t++)
-        if (job.failed_at[t] != SIZE_MAX && (worst < 0 || job.failed_at[t] < job.failed_at[worst]))
+        if (j->failed_at[t] != SIZE_MAX && (worst < 0 || j->failed_at[t] < j->failed_at[worst]))
             worst = t;
     if (worst < 0)
         return WRC_OK;
@@ -320,29 +447,117 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
     return err->status;
 }
 
+/* The rows strategy's checks, on the calling thread (wrc_solve's, for a backend that does
+ * not check: caps.validates): the first failing contact's detail. */
+static wrc_status validate(omp_state *s, const wrc_config *cfg, const wrc_contact *contacts,
+                           size_t n, wrc_error *err)
+{
+    contacts_job *job = job_of(s, cfg, contacts, NULL, NULL);
+    check_chunk(job, 0, 0, n);
+    return job_failure(s, job, err);
+}
+
+/* By the team: every contact checked before anything is written (the first phase), then
+ * solved (the second). On one thread the checks were 6 % of a 1024-contact batch's serial
+ * time, in a part that did not speed up; here they are shared, and the held contacts
+ * prepared with them as the serial backend does (docs/parallel.md). The batch's failure
+ * is the lowest failing contact's; *refused says whether it came from the checks. */
+static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
+                                 const wrc_contact *contacts, size_t n, wrc_result *results,
+                                 const wrc_cells *cells, wrc_error *err, int *refused)
+{
+    contacts_job *job = job_of(s, cfg, contacts, results, cells);
+    const int want_cells = cells && (cells->px || cells->py || cells->slip);
+    wrc_contacts_fn whole =
+        cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
+    if (cfg->theory == WRC_THEORY_FASTSIM && whole && !want_cells) {
+        size_t held = s->shared.held < WRC_OMP_HELD ? s->shared.held : WRC_OMP_HELD;
+        job->prepared = n < held ? n : held;
+    }
+    job->n = n;
+    const size_t cells_each = (size_t)cfg->grid_x * (size_t)cfg->grid_y;
+    const size_t threads = (size_t)s->threads;
+    /* the checks and preparation: one chunk a thread, in practice, since each chunk cost
+     * about 0.4 us more than its contacts (1024 contacts at 10x10: 18.2 us a thread in
+     * chunks of 64, 15.9 in chunks of 256); what imbalance that leaves is waited for at
+     * the phases' boundary by a thread that has its own second-phase work next */
+    size_t check = n / (2 * threads);
+    job->check = check > WRC_OMP_CHECK_CONTACTS ? check : WRC_OMP_CHECK_CONTACTS;
+    /* the solving: small tasks balance the load at the end, but each costs a claim and a
+     * kernel setup: 4 per first-phase chunk; past the held contacts, at most a quarter of
+     * a thread's share and about WRC_OMP_TASK_CELLS (in tasks of 8192 contacts, a
+     * quarter of a thread's share of 65536, the worker ended 0.44 ms before the caller),
+     * in at most WRC_OMP_FAR_TASKS tasks */
+    const size_t chunk = WRC_OMP_CHUNK_CELLS / cells_each, share = n / (4 * threads);
+    const size_t rest = n - job->prepared;
+    const size_t fewest = (rest + WRC_OMP_FAR_TASKS - 1) / WRC_OMP_FAR_TASKS;
+    size_t far = WRC_OMP_TASK_CELLS / cells_each;
+    far = far < share ? far : share;
+    far = far > chunk ? far : chunk;
+    job->far = far > fewest ? far : fewest > 0 ? fewest : 1;
+    const size_t first_chunk = job->check < job->prepared ? job->check : job->prepared;
+    const size_t near = (first_chunk + 3) / 4; /* (4 contacts at 200 x 200: 4 tasks) */
+    job->near = near > chunk ? near : chunk > 0 ? chunk : 1;
+    job->near_tasks = (job->prepared + job->near - 1) / job->near;
+    job->tasks = job->near_tasks + (n - job->prepared + job->far - 1) / job->far;
+    for (size_t t = 0; t < job->tasks; t++)
+        atomic_store_explicit(&job->taken[t], 0, memory_order_relaxed);
+    /* the second phase: one task list per thread (no more lists than tasks: a list
+     * claimed with nothing left in it is waited for all the same), each run by whoever
+     * claims it */
+    const size_t lists = job->tasks < threads ? job->tasks : threads;
+    if (lists <= 1 && n <= job->check) { /* one chunk, one task: no one to share with */
+        check_chunk(job, 0, 0, n);
+        solve_tasks(job, 0, 0, 0);
+    } else {
+        wrc__pool_run2(s->pool, (wrc_pool_phase){n, job->check, check_chunk},
+                       (wrc_pool_phase){lists, 1, solve_tasks}, job);
+    }
+    *refused = atomic_load(&job->refused);
+    return job_failure(s, job, err);
+}
+
 static wrc_status omp_solve(void *state, const wrc_config *cfg, const wrc_contact *contacts,
                             size_t n, wrc_result *results, const wrc_cells *cells, wrc_error *err)
 {
     omp_state *s = state;
     wrc_strategy how = choose(s, cfg, n);
-    const int adaptive = cfg->strategy == WRC_STRATEGY_AUTO && n > 0;
+    /* auto times the calls it could give the team (those its size alone keeps on the
+     * calling thread need no record: two clock reads less on a step of 4 contacts) */
+    const int adaptive = cfg->strategy == WRC_STRATEGY_AUTO && how != WRC_STRATEGY_AUTO;
     const double cells_in_call = (double)n * cfg->grid_x * cfg->grid_y;
     omp_latency *latency = adaptive ? latency_of(s, cells_in_call) : NULL;
-    if (adaptive && how != WRC_STRATEGY_AUTO && latency_says_inline(latency))
+    if (adaptive && latency_says_inline(latency))
         how = WRC_STRATEGY_AUTO;
     const double t0 = adaptive ? omp_get_wtime() : 0;
-    wrc_status st = WRC_OK;
-    if (how == WRC_STRATEGY_ROWS)
+    const int by_team = how == WRC_STRATEGY_CONTACTS && n > 1;
+    int refused = 0;
+    wrc_status st;
+    if (by_team)
+        st = solve_contacts(s, cfg, contacts, n, results, cells, err, &refused);
+    else if (how != WRC_STRATEGY_ROWS) /* the serial backend's call */
+        st = wrc__validate_and_solve(cfg, &s->per_thread[0], contacts, n, results, cells, err);
+    else if ((st = validate(s, cfg, contacts, n, err)) == WRC_OK)
         solve_rows(s, cfg, contacts, n, results, cells);
-    else if (how == WRC_STRATEGY_CONTACTS && n > 1)
-        st = solve_contacts(s, cfg, contacts, n, results, cells, err);
-    else if ((st = wrc__solve_batch(cfg, &s->per_thread[0], contacts, n, 0, results, cells)))
-        *err = s->per_thread[0].error;
-    if (adaptive)
+    if (st == WRC_OK && adaptive) /* (a refused call says nothing of the times) */
         latency_record(latency, how != WRC_STRATEGY_AUTO, cells_in_call, omp_get_wtime() - t0);
-    if (st) /* the exact theory did not converge on a contact: the batch is spoilt whole */
+    /* the exact theory did not converge on a contact: the batch is spoilt whole (the
+     * serial backend's call spoils its own); refused, nothing was written */
+    if (st && by_team && !refused)
         wrc__spoil_batch(cfg, n, results, cells);
     return st;
+}
+
+/* One contact, no cells (wrc_solve's shorter call): where omp_solve would run it on the
+ * calling thread (a contact is not shared by contacts), the serial backend's one-contact
+ * path; where by rows (asked, or auto's choice for a large grid), omp_solve. */
+static wrc_status omp_solve_one(void *state, const wrc_config *cfg, const wrc_contact *contact,
+                                wrc_result *result, wrc_error *err)
+{
+    omp_state *s = state;
+    if (choose(s, cfg, 1) == WRC_STRATEGY_ROWS)
+        return omp_solve(state, cfg, contact, 1, result, NULL, err);
+    return wrc__validate_and_solve_one(&s->per_thread[0], cfg, contact, result, err);
 }
 
 const wrc_backend_ops wrc__openmp_backend = {
@@ -350,10 +565,12 @@ const wrc_backend_ops wrc__openmp_backend = {
     .description = "OpenMP threads: the rows of a contact, or the contacts of a batch",
     .caps = {.precision_forced = 0, .precision = WRC_PRECISION_DOUBLE, .cells = 1,
              .theories = WRC__THEORY_FASTSIM | WRC__THEORY_FASTSIM2 | WRC__THEORY_EXACT,
-             .auto_rank = 2 /* the fastest for general use */},
+             .auto_rank = 2 /* the fastest for general use */,
+             .validates = 1 /* by the team (validate) */},
     .probe = omp_probe,
     .create = omp_create,
     .destroy = omp_destroy,
     .solve = omp_solve,
+    .solve_one = omp_solve_one,
     .device = omp_device,
 };
