@@ -130,8 +130,11 @@ int bench_hog(const bench_args *a)
 {
     long procs = sysconf(_SC_NPROCESSORS_ONLN);
     int k = procs > 1 ? (int)(procs - 1 < HOG_MAX ? procs - 1 : HOG_MAX) : 1;
-    /* p99.9 wants well over 1000 samples: 0.2 ms apart, 3 variants, so 2 s per 3000 */
-    size_t steps = a->quick ? 1000 : (size_t)(a->seconds / (3 * STEP_GAP_S)) + 3000;
+    /* p99.9 wants many samples: of 3333 it is the 4th largest, a few scheduler events,
+     * and auto's ratio to serial's read 0.6 to 3 from run to run with the same binaries;
+     * of 10000 or more it is the 10th or later (0.8 to 1.2 measured). 0.2 ms apart, 3
+     * variants (the forced one every 8th step): about 5.5 s per 10000 steps. */
+    size_t steps = a->quick ? 1000 : (size_t)(a->seconds / (3 * STEP_GAP_S)) + 10000;
     wrc_contact *c = malloc((64 + 60) * sizeof *c);
     wrc_result *r = malloc(64 * sizeof *r);
     double *t = malloc(VARIANTS * steps * sizeof *t);
