@@ -191,26 +191,36 @@ static void refusals_are_serial_ones_with_nothing_written(void **state)
         wrc_status want_one = wrc_solve(ref, &bad[k], 1, &one_want, NULL);
         assert_int_not_equal(want_one, WRC_OK);
         const wrc_error one_error = *wrc_solver_last_error(ref);
-        for (int t = 2; t <= 3; t++)
-            for (int st = 0; st < 3; st++) {
-                wrc_solver *s = make("openmp", t, (wrc_strategy)st, 10, WRC_PRECISION_DOUBLE);
-                memset(got, 0xA5, N * sizeof *got);
-                assert_int_equal(wrc_solve(s, bad, N, got, NULL), want);
-                const wrc_error *e = wrc_solver_last_error(s);
-                assert_int_equal(e->status, we->status);
-                assert_string_equal(e->field, we->field);
-                assert_string_equal(e->message, we->message);
-                assert_memory_equal(got, untouched, N * sizeof *got);
-                assert_int_equal(wrc_solve(s, c, N, got, NULL), WRC_OK);
-                assert_int_equal(wrc_solver_last_error(s)->status, WRC_OK);
-                wrc_result one_got;
-                memset(&one_got, 0xA5, sizeof one_got);
-                assert_int_equal(wrc_solve(s, &bad[k], 1, &one_got, NULL), want_one);
-                assert_string_equal(wrc_solver_last_error(s)->field, one_error.field);
-                assert_string_equal(wrc_solver_last_error(s)->message, one_error.message);
-                assert_memory_equal(&one_got, &untouched[0], sizeof one_got);
-                wrc_solver_destroy(s);
-            }
+        /* either kernel (AVX2 lanes or the scalar records), 2 and 3 threads, every
+         * strategy; auto's handle first solves a good batch of this size, so that it has
+         * timed the team and may give it the call (best effort: auto decides by time) */
+        for (int kc = 0; kc < 2; kc++)
+            for (int t = 2; t <= 3; t++)
+                for (int st = 0; st < 3; st++) {
+                    kernel = kc ? WRC_KERNEL_GENERIC : WRC_KERNEL_AUTO;
+                    wrc_solver *s =
+                        make("openmp", t, (wrc_strategy)st, 10, WRC_PRECISION_DOUBLE);
+                    kernel = WRC_KERNEL_AUTO;
+                    if (st == WRC_STRATEGY_AUTO)
+                        assert_int_equal(wrc_solve(s, c, N, got, NULL), WRC_OK);
+                    memset(got, 0xA5, N * sizeof *got);
+                    assert_int_equal(wrc_solve(s, bad, N, got, NULL), want);
+                    const wrc_error *e = wrc_solver_last_error(s);
+                    assert_int_equal(e->status, we->status);
+                    assert_string_equal(e->field, we->field);
+                    assert_string_equal(e->message, we->message);
+                    assert_memory_equal(&e->value, &we->value, sizeof e->value);
+                    assert_memory_equal(got, untouched, N * sizeof *got);
+                    assert_int_equal(wrc_solve(s, c, N, got, NULL), WRC_OK);
+                    assert_int_equal(wrc_solver_last_error(s)->status, WRC_OK);
+                    wrc_result one_got;
+                    memset(&one_got, 0xA5, sizeof one_got);
+                    assert_int_equal(wrc_solve(s, &bad[k], 1, &one_got, NULL), want_one);
+                    assert_string_equal(wrc_solver_last_error(s)->field, one_error.field);
+                    assert_string_equal(wrc_solver_last_error(s)->message, one_error.message);
+                    assert_memory_equal(&one_got, &untouched[0], sizeof one_got);
+                    wrc_solver_destroy(s);
+                }
     }
     wrc_solver_destroy(ref);
     free(c);

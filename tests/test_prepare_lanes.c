@@ -420,10 +420,12 @@ static void one_contact_a_call_solves_as_the_batch(void **state)
             assert_int_equal(he->status, want_status);
             assert_string_equal(he->field, want.field);
             assert_string_equal(he->message, want.message);
+            assert_memory_equal(&he->value, &want.value, sizeof he->value);
             assert_memory_equal(&got, &untouched, sizeof got);
             assert_int_equal(wrc_solve(s, &c[k], 1, &got, NULL), WRC_OK);
             assert_int_equal(he->status, WRC_OK);
             assert_string_equal(he->field, "");
+            assert_string_equal(he->message, "");
             assert_memory_equal(&got, &batch[k], sizeof got);
         }
         wrc_solver_destroy(s);

@@ -337,7 +337,8 @@ wrc_status wrc__solve_one_scalar(const wrc_config *cfg, wrc_workspace *ws,
                                  const wrc_contact *c, wrc_result *result, wrc_error *err);
 /* The fast test of one contact and, where it passes, its preparation into *p, kept in
  * registers between the two (prepare_scalar.h): 1, or 0 where the test refuses it (*p not
- * written). The bits of wrc__contact_checked() then wrc__prepare_many(). */
+ * written). The bits of wrc__contact_checked() then wrc__prepare_many(). For the tests:
+ * a call of one contact takes wrc__solve_one_scalar or wrc__solve_one_avx2. */
 int wrc__check_prepare_single(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
                               wrc_kalker_cache *cache);
 /* The first contact in [first, n) that the fast test refuses, or n: the lanes' test where

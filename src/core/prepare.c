@@ -87,23 +87,6 @@ size_t wrc__check_prepare(const wrc_config *cfg, const wrc_contact *c, size_t fi
 #endif
 }
 
-#if defined(__GNUC__)
-#define WRC_PREPARE_NOINLINE __attribute__((noinline))
-#else
-#define WRC_PREPARE_NOINLINE
-#endif
-
-/* The generic build's one contact, out of line: inlined into the dispatcher below, its
- * frame (six registers saved, 264 bytes of stack) was set up for the AVX2 call too, which
- * only jumps on. */
-static WRC_PREPARE_NOINLINE int check_prepare_one_generic(const wrc_config *cfg,
-                                                          const wrc_contact *c,
-                                                          wrc_prepared *p,
-                                                          wrc_kalker_cache *cache)
-{
-    return wrc__check_prepare_one(cfg, c, p, cache);
-}
-
 int wrc__check_prepare_single(const wrc_config *cfg, const wrc_contact *c, wrc_prepared *p,
                               wrc_kalker_cache *cache)
 {
@@ -111,7 +94,7 @@ int wrc__check_prepare_single(const wrc_config *cfg, const wrc_contact *c, wrc_p
     if (cfg->kernel == WRC_KERNEL_AVX2)
         return wrc__check_prepare_one_avx2(cfg, c, p, cache);
 #endif
-    return check_prepare_one_generic(cfg, c, p, cache);
+    return wrc__check_prepare_one(cfg, c, p, cache);
 }
 
 wrc_status wrc__solve_one_scalar(const wrc_config *cfg, wrc_workspace *ws,

@@ -10,13 +10,12 @@
  *           chunk, so a batch of small contacts does not pay a barrier per contact.
  * contacts: the handle's own team (pool.c: persistent workers, bounded spinning, then a
  *           condition variable) in two phases of chunks claimed one at a time: every
- *           contact checked, the first 1024 prepared with their checks (as the serial
- *           backend does), then, once all passed, solved, each thread first the
- *           contacts it prepared (solve_contacts). The caller claims chunks too and never
- *           waits for a worker that has not started: on a busy host a call costs at most
- *           about the serial time, not a scheduler slice.
- * Every strategy checks the contacts itself (caps.validates) before it writes anything;
- * a call on the calling thread is the serial backend's call. 
+ *           contact checked, and for FASTSIM's fast kernel without per-cell output the
+ *           first min(held, 1024) prepared with their checks (as the serial backend
+ *           does), then, once all passed, solved, each thread first the contacts it
+ *           prepared (solve_contacts). The caller claims chunks too and never waits for
+ *           a chunk that no thread has claimed (a claimed one may still wait for its
+ *           thread's next slice): on a busy host auto then runs on the calling thread.
  * auto:     batches of at least n_p contacts go by contacts; fewer contacts go by rows if
  *           the grid has at least WRC_OMP_ROWS_MIN_CELLS cells and 2 n_p rows; a call of
  *           fewer than WRC_OMP_INLINE_CELLS cells in all runs on the calling thread, since
@@ -28,6 +27,8 @@
  *           calls per cell; when a parallel call was no faster per cell than inline,
  *           the team is "slow" and auto runs inline, trying the team again after a
  *           backoff of 64, 512, 4096, then 8192 calls (see latency_*).
+ * Every strategy checks the contacts itself (caps.validates) before it writes anything;
+ * a call on the calling thread is the serial backend's call.
  * Either way the results are the serial backend's bits: the same kernels, whose rows do
  * not depend on their neighbours, and the row forces summed in the same order.
  *
@@ -56,12 +57,15 @@
 #define WRC_OMP_CHECK_CONTACTS 32   /* checks and preparation: at least 0.8 us a chunk */
 /* The first phase's chunks over the held contacts (at most WRC_OMP_HELD, in chunks of at
  * least WRC_OMP_CHECK_CONTACTS), and the second phase's tasks: those over the held ones (in
- * at least WRC_OMP_CHECK_CONTACTS / 4 contacts each, or all of them where fewer) and at
- * most WRC_OMP_FAR_TASKS past them. */
+ * at least WRC_OMP_CHECK_CONTACTS / 4 contacts each, or a quarter of them where fewer are
+ * held: 4 tasks) and at most WRC_OMP_FAR_TASKS past them. */
 #define WRC_OMP_HELD 1024 /* at most (batch.c's workspace holds up to 1024 too) */
 #define WRC_OMP_HELD_CHUNKS (WRC_OMP_HELD / WRC_OMP_CHECK_CONTACTS + 1)
 #define WRC_OMP_FAR_TASKS 4096
 #define WRC_OMP_TASKS_MAX (WRC_OMP_HELD / (WRC_OMP_CHECK_CONTACTS / 4) + 1 + WRC_OMP_FAR_TASKS)
+/* solve_contacts' sizing keeps job->tasks within these (its comments say how) */
+_Static_assert(WRC_OMP_CHECK_CONTACTS >= 16 && WRC_OMP_TASKS_MAX >= 4 + WRC_OMP_FAR_TASKS,
+               "the held contacts' tasks: at least 4 contacts each, or 4 tasks");
 #define WRC_OMP_TASK_CELLS 25600 /* 256 contacts at 10 x 10: about 47 us */
 /* Backoff before auto tries a slow team again: 64 calls, times 8 after each slow try, up
  * to 8192, so that on a host whose other cores stay busy 3 of the first 3000 calls and
@@ -129,6 +133,8 @@ static wrc_status omp_create(const wrc_config *cfg, void **state, wrc_error *err
     if (!s)
         return wrc__fail(err, WRC_OUT_OF_MEMORY, "", NAN, "could not allocate the openmp state");
     s->threads = cfg->threads > 0 ? cfg->threads : omp_get_num_procs();
+    if (s->threads > WRC_THREADS_MAX) /* the per-thread arrays' size (a machine's cores) */
+        s->threads = WRC_THREADS_MAX;
     s->per_thread = calloc((size_t)s->threads, sizeof *s->per_thread);
     /* the rows strategy's chunk never runs the exact theory: no workspace of its own */
     wrc_config shared_cfg = *cfg;
@@ -477,10 +483,11 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
     job->n = n;
     const size_t cells_each = (size_t)cfg->grid_x * (size_t)cfg->grid_y;
     const size_t threads = (size_t)s->threads;
-    /* the checks and preparation: one chunk a thread, in practice, since each chunk cost
-     * about 0.4 us more than its contacts (1024 contacts at 10x10: 18.2 us a thread in
-     * chunks of 64, 15.9 in chunks of 256); what imbalance that leaves is waited for at
-     * the phases' boundary by a thread that has its own second-phase work next */
+    /* the checks and preparation: two chunks a thread (half a thread's share), since each
+     * chunk cost about 0.4 us more than its contacts (1024 contacts at 10x10: 18.2 us a
+     * thread in chunks of 64, 15.9 in chunks of 256); what imbalance that leaves is
+     * waited for at the phases' boundary by a thread that has its own second-phase work
+     * next */
     size_t check = n / (2 * threads);
     job->check = check > WRC_OMP_CHECK_CONTACTS ? check : WRC_OMP_CHECK_CONTACTS;
     /* the solving: small tasks balance the load at the end, but each costs a claim and a
@@ -496,7 +503,10 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
     far = far > chunk ? far : chunk;
     job->far = far > fewest ? far : fewest > 0 ? fewest : 1;
     const size_t first_chunk = job->check < job->prepared ? job->check : job->prepared;
-    const size_t near = (first_chunk + 3) / 4; /* (4 contacts at 200 x 200: 4 tasks) */
+    /* a quarter of a first-phase chunk (4 contacts at 200 x 200: 4 tasks): at least
+     * WRC_OMP_CHECK_CONTACTS / 4 contacts where more are held, so at most
+     * WRC_OMP_HELD / (WRC_OMP_CHECK_CONTACTS / 4) + 1 tasks over them (WRC_OMP_TASKS_MAX) */
+    const size_t near = (first_chunk + 3) / 4;
     job->near = near > chunk ? near : chunk > 0 ? chunk : 1;
     job->near_tasks = (job->prepared + job->near - 1) / job->near;
     job->tasks = job->near_tasks + (n - job->prepared + job->far - 1) / job->far;

@@ -7,7 +7,8 @@
  * is running (its chunks are not all claimed, so not all done, so the caller has not
  * moved on): the job's fields, written before the word was published, are then stable.
  * A worker that wakes after the caller has done everything finds next = count and goes
- * back to waiting. */
+ * back to waiting. A run has two phases in one word (wrc__pool_run2): the chunks of the
+ * first, then the second's, each of which starts once the first's are all done. */
 #define _POSIX_C_SOURCE 200809L
 #include "pool.h"
 
@@ -118,7 +119,7 @@ static void *worker_main(void *arg)
         if (spin_for_work(p))
             continue;
         pthread_mutex_lock(&p->lock);
-        atomic_fetch_add(&p->sleepers, 1); /* before the re-check: see wrc__pool_run */
+        atomic_fetch_add(&p->sleepers, 1); /* before the re-check: see wrc__pool_run2 */
         while (!atomic_load(&p->stop) && !claimable(atomic_load(&p->word)))
             pthread_cond_wait(&p->wake, &p->lock);
         atomic_fetch_sub(&p->sleepers, 1);
