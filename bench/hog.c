@@ -133,9 +133,9 @@ int bench_hog(const bench_args *a)
     /* p99.9 wants many samples: of 3333 it is the 4th largest, a few scheduler events,
      * and auto's ratio to serial's read 0.55 to 3.09 from run to run of the same binaries;
      * of 10000 or more, serial's and auto's are the 10th largest or later (0.79 to 1.29
-     * in five runs of 10333 and 19666 at stop 22; the forced variant, every 8th step, still has only its 2nd
-     * largest). 0.2 ms apart: about 5.5 s a pass of 10000 (a load and a size), 24 s in
-     * all. */
+     * in five runs of 10333 and 19666 at stop 22; the forced variant, every 8th step,
+     * still has only its 2nd largest). 0.2 ms apart: about 5.5 s a pass of 10000 (a load
+     * and a size), 24 s in all. */
     size_t steps = a->quick ? 1000 : (size_t)(a->seconds / (3 * STEP_GAP_S)) + 10000;
     wrc_contact *c = malloc((64 + 60) * sizeof *c);
     wrc_result *r = malloc(64 * sizeof *r);
