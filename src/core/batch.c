@@ -286,8 +286,7 @@ static void fast_batch(const wrc_config *cfg, wrc_workspace *ws, const wrc_conta
                        size_t n, wrc_result *results, size_t prepared)
 {
     /* the kernel finishes whole contacts itself (the bits of rows + wrc__finish_rows) */
-    wrc_contacts_fn whole =
-        cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
+    wrc_contacts_fn whole = wrc__contacts_kernel(cfg);
     size_t span = 0; /* the contact ws->prep[0] holds */
     for (size_t base = 0; base < n; base += ws->chunk) {
         size_t count = n - base < ws->chunk ? n - base : ws->chunk;
@@ -326,27 +325,14 @@ wrc_status wrc__solve_batch(const wrc_config *cfg, wrc_workspace *ws,
 }
 
 /* Every contact checked before anything is written, so a failure leaves no half batch;
- * the first `held` prepared into ws->prep from what their checks computed (in lanes, with
- * the checks; else after them, from their records). */
+ * the first `held` prepared into ws->prep from what their checks computed. */
 static wrc_status validate_prepare_first(const wrc_config *cfg, wrc_workspace *ws,
                                          const wrc_contact *contacts, size_t n, size_t held,
                                          wrc_error *err)
 {
-    const int lanes = wrc__prepare_in_lanes(cfg);
-    for (size_t k = 0; k < n; k++) {
-        k = lanes ? wrc__check_prepare(cfg, contacts, k, n, held, ws->prep, &ws->kalker)
-                  : wrc__first_refused(contacts, k, n, ws->checked, held);
-        if (k == n)
-            break;
-        wrc_status s = wrc__validate_contact_detailed(cfg, &contacts[k], k, err);
-        if (s)
-            return s;
-        /* else a contact the fast test refuses and the checks accept */
-        if (lanes && k < held)
-            wrc__prepare(cfg, &contacts[k], &ws->prep[k], &ws->kalker);
-    }
-    if (!lanes)
-        wrc__prepare_many(cfg, contacts, ws->checked, held, ws->prep, &ws->kalker);
+    if (wrc__check_prepare_range(cfg, contacts, 0, n, held, ws->prep, ws->checked,
+                                 &ws->kalker, err) < n)
+        return err->status;
     return WRC_OK;
 }
 

@@ -345,6 +345,18 @@ int wrc__check_prepare_single(const wrc_config *cfg, const wrc_contact *c, wrc_p
  * wrc__prepare_in_lanes() (kept 0: nothing prepared), else wrc__first_refused()'s. */
 size_t wrc__first_refused_by(const wrc_config *cfg, const wrc_contact *c, size_t first,
                              size_t n);
+/* wrc_solve's checks of contacts [first, end) (the fast test, then the checks that name the
+ * field where it refuses), those below `kept` prepared into p with them (in lanes; else
+ * from their records g, which it writes), the bits of wrc__prepare() on each: end, or the
+ * first contact the checks refuse, its detail in *err (p, g and cache unused for kept 0). */
+size_t wrc__check_prepare_range(const wrc_config *cfg, const wrc_contact *c, size_t first,
+                                size_t end, size_t kept, wrc_prepared *p, wrc_checked *g,
+                                wrc_kalker_cache *cache, wrc_error *err);
+/* The kernel that finishes whole contacts in the handle's precision (NULL: reference). */
+static inline wrc_contacts_fn wrc__contacts_kernel(const wrc_config *cfg)
+{
+    return cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
+}
 /* The preparation of validated contacts c[0, n) into p, by the lanes or the scalar path
  * (g: n records for the latter): the bits of wrc__prepare() on each. */
 void wrc__prepare_validated(const wrc_config *cfg, const wrc_contact *c, size_t n,

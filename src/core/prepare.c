@@ -112,6 +112,38 @@ size_t wrc__first_refused_by(const wrc_config *cfg, const wrc_contact *c, size_t
                                       : wrc__first_refused(c, first, n, NULL, 0);
 }
 
+/* The fast test on [first, end), those below `kept` prepared into p with it (by the lanes,
+ * or from the records g): the first it refuses, or end. */
+static size_t fast_test_prepare(const wrc_config *cfg, const wrc_contact *c, size_t first,
+                                size_t end, size_t kept, wrc_prepared *p, wrc_checked *g,
+                                wrc_kalker_cache *cache)
+{
+    if (kept <= first)
+        return wrc__first_refused_by(cfg, c, first, end);
+    if (wrc__prepare_in_lanes(cfg))
+        return wrc__check_prepare(cfg, c, first, end, kept, p, cache);
+    const size_t k = wrc__first_refused(c, first, end, g, kept);
+    const size_t ready = k < kept ? k : kept; /* [first, ready) passed: from their records */
+    wrc__prepare_many(cfg, c + first, g + first, ready - first, p + first, cache);
+    return k;
+}
+
+size_t wrc__check_prepare_range(const wrc_config *cfg, const wrc_contact *c, size_t first,
+                                size_t end, size_t kept, wrc_prepared *p, wrc_checked *g,
+                                wrc_kalker_cache *cache, wrc_error *err)
+{
+    for (size_t k = first; k < end; k++) {
+        k = fast_test_prepare(cfg, c, k, end, kept, p, g, cache);
+        if (k == end)
+            break;
+        if (wrc__validate_contact_detailed(cfg, &c[k], k, err))
+            return k;
+        if (k < kept) /* refused by the fast test alone: the scalar path */
+            wrc__prepare(cfg, &c[k], &p[k], cache);
+    }
+    return end;
+}
+
 void wrc__prepare_validated(const wrc_config *cfg, const wrc_contact *c, size_t n,
                             wrc_checked *g, wrc_prepared *p, wrc_kalker_cache *cache)
 {

@@ -294,9 +294,7 @@ WRC_ALWAYS_INLINE wrc_status wrc__solve_one_contact(const wrc_config *cfg, wrc_w
             return s;
         wrc__prepare(cfg, c, ws->prep, &ws->kalker); /* refused by the fast test alone */
     }
-    wrc_contacts_fn kernel =
-        cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
-    kernel(cfg, ws->prep, 1, result, ws->scratch);
+    wrc__contacts_kernel(cfg)(cfg, ws->prep, 1, result, ws->scratch);
     return WRC_OK;
 }
 

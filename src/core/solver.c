@@ -195,11 +195,8 @@ static WRC_SOLVER_COLD wrc_status refused_arguments(wrc_solver *h, const wrc_con
 static WRC_SOLVER_NOINLINE wrc_status refused_contact(wrc_solver *h, const wrc_contact *contacts,
                                                   size_t n)
 {
-    for (size_t k = 0; (k = wrc__first_refused_by(&h->cfg, contacts, k, n)) < n; k++) {
-        wrc_status s = wrc__validate_contact_detailed(&h->cfg, &contacts[k], k, &h->error);
-        if (s)
-            return s;
-    }
+    if (wrc__check_prepare_range(&h->cfg, contacts, 0, n, 0, NULL, NULL, NULL, &h->error) < n)
+        return h->error.status;
     return WRC_OK;
 }
 

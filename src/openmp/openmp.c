@@ -322,23 +322,6 @@ static void contacts_chunk(void *ctx, int worker, size_t first, size_t end)
         j->failed_at[worker] = first;
 }
 
-/* The fast test on [first, end), those below `kept` prepared into p with it (by the lanes
- * or the scalar records, as the serial backend's batch): the first it refuses, or end. */
-static size_t check_prepare(const wrc_config *cfg, wrc_workspace *shared,
-                            wrc_kalker_cache *cache, const wrc_contact *c, size_t first,
-                            size_t end, size_t kept)
-{
-    if (kept <= first)
-        return wrc__first_refused_by(cfg, c, first, end);
-    if (wrc__prepare_in_lanes(cfg))
-        return wrc__check_prepare(cfg, c, first, end, kept, shared->prep, cache);
-    size_t k = wrc__first_refused(c, first, end, shared->checked, kept);
-    size_t ready = k < kept ? k : kept; /* [first, ready) passed: prepared from the records */
-    wrc__prepare_many(cfg, c + first, shared->checked + first, ready - first,
-                      shared->prep + first, cache);
-    return k;
-}
-
 /* The first phase: wrc_solve's checks of a chunk (solver.c: the fast test, then the checks
  * that name the field where it refuses), the held contacts prepared with them. The first
  * contact the checks refuse has its detail in the worker's workspace; a worker's chunks
@@ -353,17 +336,12 @@ static void check_chunk(void *ctx, int worker, size_t first, size_t end)
         return;
     wrc_workspace *ws = &j->s->per_thread[worker], *shared = &j->s->shared;
     const size_t kept = j->prepared < end ? j->prepared : end;
-    for (size_t k = first; k < end; k++) {
-        k = check_prepare(j->cfg, shared, &ws->kalker, j->contacts, k, end, kept);
-        if (k == end)
-            break;
-        if (wrc__validate_contact_detailed(j->cfg, &j->contacts[k], k, &ws->error)) {
-            j->failed_at[worker] = k;
-            atomic_store(&j->refused, 1);
-            return;
-        }
-        if (k < kept) /* refused by the fast test only: the scalar path (prepare.c) */
-            wrc__prepare(j->cfg, &j->contacts[k], &shared->prep[k], &ws->kalker);
+    const size_t k = wrc__check_prepare_range(j->cfg, j->contacts, first, end, kept,
+                                              shared->prep, shared->checked, &ws->kalker,
+                                              &ws->error);
+    if (k < end) {
+        j->failed_at[worker] = k;
+        atomic_store(&j->refused, 1);
     }
 }
 
@@ -376,8 +354,7 @@ static void solve_chunk(void *ctx, int worker, size_t first, size_t end)
         return;
     const wrc_config *cfg = j->cfg;
     wrc_workspace *ws = &j->s->per_thread[worker];
-    wrc_contacts_fn whole =
-        cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
+    wrc_contacts_fn whole = wrc__contacts_kernel(cfg);
     const size_t ready = j->prepared < first ? first : j->prepared < end ? j->prepared : end;
     for (size_t base = first; base < ready; base += ws->chunk) {
         size_t count = ready - base < ws->chunk ? ready - base : ws->chunk;
@@ -455,12 +432,12 @@ static wrc_status job_failure(const omp_state *s, const contacts_job *j, wrc_err
 
 /* The rows strategy's checks, on the calling thread (wrc_solve's, for a backend that does
  * not check: caps.validates): the first failing contact's detail. */
-static wrc_status validate(omp_state *s, const wrc_config *cfg, const wrc_contact *contacts,
-                           size_t n, wrc_error *err)
+static wrc_status validate(const wrc_config *cfg, const wrc_contact *contacts, size_t n,
+                           wrc_error *err)
 {
-    contacts_job *job = job_of(s, cfg, contacts, NULL, NULL);
-    check_chunk(job, 0, 0, n);
-    return job_failure(s, job, err);
+    if (wrc__check_prepare_range(cfg, contacts, 0, n, 0, NULL, NULL, NULL, err) < n)
+        return err->status;
+    return WRC_OK;
 }
 
 /* By the team: every contact checked before anything is written (the first phase), then
@@ -474,8 +451,7 @@ static wrc_status solve_contacts(omp_state *s, const wrc_config *cfg,
 {
     contacts_job *job = job_of(s, cfg, contacts, results, cells);
     const int want_cells = cells && (cells->px || cells->py || cells->slip);
-    wrc_contacts_fn whole =
-        cfg->precision == WRC_PRECISION_FLOAT ? cfg->contacts_float : cfg->contacts_double;
+    wrc_contacts_fn whole = wrc__contacts_kernel(cfg);
     if (cfg->theory == WRC_THEORY_FASTSIM && whole && !want_cells) {
         size_t held = s->shared.held < WRC_OMP_HELD ? s->shared.held : WRC_OMP_HELD;
         job->prepared = n < held ? n : held;
@@ -547,7 +523,7 @@ static wrc_status omp_solve(void *state, const wrc_config *cfg, const wrc_contac
         st = solve_contacts(s, cfg, contacts, n, results, cells, err, &refused);
     else if (how != WRC_STRATEGY_ROWS) /* the serial backend's call */
         st = wrc__validate_and_solve(cfg, &s->per_thread[0], contacts, n, results, cells, err);
-    else if ((st = validate(s, cfg, contacts, n, err)) == WRC_OK)
+    else if ((st = validate(cfg, contacts, n, err)) == WRC_OK)
         solve_rows(s, cfg, contacts, n, results, cells);
     if (st == WRC_OK && adaptive) /* (a refused call says nothing of the times) */
         latency_record(latency, how != WRC_STRATEGY_AUTO, cells_in_call, omp_get_wtime() - t0);
